@@ -1,0 +1,1 @@
+# plugin features_context

@@ -1,0 +1,11 @@
+# One target per module; dependencies point one way: app -> pipeline -> modules -> core/sdk.
+add_library(affmap_sdk INTERFACE)
+target_include_directories(affmap_sdk INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
+
+add_subdirectory(core)
+add_subdirectory(cloud_io)
+add_subdirectory(grouping)
+add_subdirectory(segmentation)
+add_subdirectory(synth)
+add_subdirectory(pipeline)
+add_subdirectory(app)

@@ -1,0 +1,1 @@
+# module cloud_io: sources added as the module lands

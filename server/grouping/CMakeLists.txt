@@ -1,0 +1,1 @@
+# module grouping: sources added as the module lands

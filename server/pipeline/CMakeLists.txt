@@ -1,0 +1,1 @@
+# module pipeline: sources added as the module lands

@@ -1,0 +1,1 @@
+# module segmentation: sources added as the module lands

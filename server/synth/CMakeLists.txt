@@ -1,0 +1,1 @@
+# module synth: sources added as the module lands

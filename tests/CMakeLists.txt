@@ -1,0 +1,28 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# Tests that read ../shared/data find it here; they skip with a message when it is absent.
+get_filename_component(AFFMAP_SHARED_DATA_DIR ${CMAKE_SOURCE_DIR}/../shared/data ABSOLUTE)
+
+# affmap_add_test(name SOURCES ... LIBS ...): one gtest binary, registered with CTest.
+function(affmap_add_test name)
+  cmake_parse_arguments(TEST "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${TEST_SOURCES})
+  target_link_libraries(${name} PRIVATE ${TEST_LIBS} GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE
+    AFFMAP_SHARED_DATA_DIR="${AFFMAP_SHARED_DATA_DIR}"
+    AFFMAP_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+  set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+# Every folder under unit/ with a CMakeLists.txt is one module's tests.
+file(GLOB test_dirs LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/unit/*)
+foreach(dir ${test_dirs})
+  if(EXISTS ${dir}/CMakeLists.txt)
+    add_subdirectory(${dir})
+  endif()
+endforeach()
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/integration/CMakeLists.txt)
+  add_subdirectory(integration)
+endif()
