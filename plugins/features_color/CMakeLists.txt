@@ -1,1 +1,1 @@
-# plugin features_color
+affmap_add_plugin(features_color SOURCES color_features.cpp LIBS affmap_plugin_geometry)

@@ -1,1 +1,2 @@
-# plugin features_context
+affmap_add_plugin(features_context SOURCES context_features.cpp object_hypotheses.cpp
+                  LIBS affmap_plugin_geometry nlohmann_json::nlohmann_json)

@@ -1,1 +1,2 @@
-# plugin features_paper
+affmap_add_plugin(features_paper SOURCES paper_features.cpp
+                  LIBS affmap_plugin_geometry nlohmann_json::nlohmann_json)

@@ -1,0 +1,3 @@
+add_library(affmap_plugin_geometry STATIC segment_geometry.cpp)
+target_include_directories(affmap_plugin_geometry PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(affmap_plugin_geometry PUBLIC affmap_sdk Eigen3::Eigen)

@@ -1,0 +1,154 @@
+#include "segment_geometry.h"
+
+#include <Eigen/Eigenvalues>
+#include <algorithm>
+#include <cmath>
+#include <map>
+
+namespace affmap::plugins {
+
+float SegmentStats::width_m() const { return std::sqrt(12.f * std::max(0.f, eigenvalues(1))); }
+
+bool SegmentStats::horizontal(float min_abs_nz) const {
+  const bool planar = eigenvalues(2) < 0.1f * eigenvalues(1);
+  return planar && std::abs(pca_normal.z()) > min_abs_nz;
+}
+
+Eigen::Vector3f SegmentPoint(const affmap_segmented_view& view, uint32_t index) {
+  const float* p = view.xyz_base + 3 * static_cast<size_t>(index);
+  return {p[0], p[1], p[2]};
+}
+
+namespace {
+
+SegmentStats StatsOf(const affmap_segmented_view& view, size_t segment,
+                     const Eigen::Vector3f& sensor) {
+  SegmentStats stats;
+  const uint32_t begin = view.segment_offsets[segment], end = view.segment_offsets[segment + 1];
+  stats.num_points = static_cast<int>(end - begin);
+  if (stats.num_points == 0) return stats;
+  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+  Eigen::Matrix3d outer = Eigen::Matrix3d::Zero();
+  Eigen::Vector3f normal_sum = Eigen::Vector3f::Zero();
+  stats.min = Eigen::Vector3f::Constant(INFINITY);
+  stats.max = Eigen::Vector3f::Constant(-INFINITY);
+  const Eigen::Vector3f origin = SegmentPoint(view, view.segment_points[begin]);
+  for (uint32_t i = begin; i < end; ++i) {
+    const uint32_t index = view.segment_points[i];
+    const Eigen::Vector3f p = SegmentPoint(view, index);
+    const Eigen::Vector3d d = (p - origin).cast<double>();
+    sum += d;
+    outer += d * d.transpose();
+    stats.min = stats.min.cwiseMin(p);
+    stats.max = stats.max.cwiseMax(p);
+    if (view.normal_base != nullptr) {
+      const float* n = view.normal_base + 3 * static_cast<size_t>(index);
+      if (std::isfinite(n[0])) normal_sum += Eigen::Vector3f(n[0], n[1], n[2]);
+    }
+  }
+  const double count = stats.num_points;
+  const Eigen::Vector3d mean = sum / count;
+  stats.centroid = origin + mean.cast<float>();
+  const Eigen::Matrix3d covariance = outer / count - mean * mean.transpose();
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver(covariance);
+  // Eigen sorts ascending; store descending.
+  for (int k = 0; k < 3; ++k) {
+    stats.eigenvalues(k) = static_cast<float>(std::max(0.0, solver.eigenvalues()(2 - k)));
+    stats.eigenvectors.col(k) = solver.eigenvectors().col(2 - k).cast<float>();
+  }
+  stats.pca_normal = stats.eigenvectors.col(2);
+  if (stats.pca_normal.dot(sensor - stats.centroid) < 0) stats.pca_normal = -stats.pca_normal;
+  stats.mean_normal =
+      normal_sum.norm() > 1e-6f ? Eigen::Vector3f(normal_sum.normalized()) : stats.pca_normal;
+  return stats;
+}
+
+}  // namespace
+
+std::vector<SegmentStats> ComputeSegmentStats(const affmap_segmented_view& view) {
+  Eigen::Vector3f sensor = Eigen::Vector3f::Zero();
+  if (view.sensor_origin_base != nullptr) {
+    sensor = {view.sensor_origin_base[0], view.sensor_origin_base[1], view.sensor_origin_base[2]};
+  }
+  std::vector<SegmentStats> stats(view.num_segments);
+  for (size_t s = 0; s < view.num_segments; ++s) stats[s] = StatsOf(view, s, sensor);
+  return stats;
+}
+
+int64_t VoxelKey(int x, int y, int z) {
+  constexpr int64_t kOffset = 1 << 20, kMask = (1 << 21) - 1;
+  return (((x + kOffset) & kMask) << 42) | (((y + kOffset) & kMask) << 21) | ((z + kOffset) & kMask);
+}
+
+Eigen::Vector3i VoxelOf(const Eigen::Vector3f& p, float resolution_m) {
+  return {static_cast<int>(std::floor(p.x() / resolution_m)),
+          static_cast<int>(std::floor(p.y() / resolution_m)),
+          static_cast<int>(std::floor(p.z() / resolution_m))};
+}
+
+std::vector<SegmentVoxel> VoxeliseSegments(const affmap_segmented_view& view, float resolution_m) {
+  std::vector<SegmentVoxel> voxels;
+  std::unordered_map<int64_t, uint32_t> slot;  // voxel key -> index in voxels, per segment
+  std::vector<int> counts;
+  for (size_t s = 0; s < view.num_segments; ++s) {
+    slot.clear();
+    const size_t first = voxels.size();
+    for (uint32_t i = view.segment_offsets[s]; i < view.segment_offsets[s + 1]; ++i) {
+      const Eigen::Vector3f p = SegmentPoint(view, view.segment_points[i]);
+      const Eigen::Vector3i cell = VoxelOf(p, resolution_m);
+      auto [it, inserted] = slot.try_emplace(VoxelKey(cell.x(), cell.y(), cell.z()),
+                                             static_cast<uint32_t>(voxels.size()));
+      if (inserted) {
+        voxels.push_back({cell, p, static_cast<uint32_t>(s)});
+        counts.push_back(1);
+      } else {
+        voxels[it->second].mean += p;
+        ++counts[it->second];
+      }
+    }
+    for (size_t v = first; v < voxels.size(); ++v) voxels[v].mean /= static_cast<float>(counts[v]);
+  }
+  return voxels;
+}
+
+std::vector<std::vector<SegmentNeighbour>> FindNeighbourSegments(
+    const std::vector<SegmentVoxel>& voxels, size_t num_segments, float threshold_m) {
+  std::unordered_map<int64_t, std::vector<uint32_t>> buckets;
+  for (uint32_t v = 0; v < voxels.size(); ++v) {
+    const Eigen::Vector3i b = VoxelOf(voxels[v].mean, threshold_m);
+    buckets[VoxelKey(b.x(), b.y(), b.z())].push_back(v);
+  }
+  std::vector<std::map<uint32_t, float>> nearest(num_segments);
+  const float threshold2 = threshold_m * threshold_m;
+  for (const SegmentVoxel& voxel : voxels) {
+    const Eigen::Vector3i b = VoxelOf(voxel.mean, threshold_m);
+    for (int dz = -1; dz <= 1; ++dz)
+      for (int dy = -1; dy <= 1; ++dy)
+        for (int dx = -1; dx <= 1; ++dx) {
+          auto it = buckets.find(VoxelKey(b.x() + dx, b.y() + dy, b.z() + dz));
+          if (it == buckets.end()) continue;
+          for (uint32_t other : it->second) {
+            const SegmentVoxel& o = voxels[other];
+            if (o.segment <= voxel.segment) continue;
+            const float d2 = (o.mean - voxel.mean).squaredNorm();
+            if (d2 > threshold2) continue;
+            auto [entry, inserted] = nearest[voxel.segment].try_emplace(o.segment, d2);
+            if (!inserted) entry->second = std::min(entry->second, d2);
+          }
+        }
+  }
+  std::vector<std::vector<SegmentNeighbour>> neighbours(num_segments);
+  for (uint32_t a = 0; a < num_segments; ++a) {
+    for (const auto& [b, d2] : nearest[a]) {
+      neighbours[a].push_back({b, std::sqrt(d2)});
+      neighbours[b].push_back({a, std::sqrt(d2)});
+    }
+  }
+  for (auto& list : neighbours) {
+    std::sort(list.begin(), list.end(),
+              [](const SegmentNeighbour& x, const SegmentNeighbour& y) { return x.segment < y.segment; });
+  }
+  return neighbours;
+}
+
+}  // namespace affmap::plugins

@@ -1,0 +1,63 @@
+// Geometry shared by the feature plugins: per-segment statistics, a voxel index over the
+// segments of a view, and neighbouring segments by shortest distance. Base frame throughout.
+#pragma once
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <unordered_map>
+#include <vector>
+
+#include "sdk/affmap_plugin.h"
+
+namespace affmap::plugins {
+
+/// Shape statistics of one segment's points.
+struct SegmentStats {
+  int num_points = 0;
+  Eigen::Vector3f centroid = Eigen::Vector3f::Zero();
+  Eigen::Vector3f eigenvalues = Eigen::Vector3f::Zero();   ///< covariance, descending (m^2)
+  Eigen::Matrix3f eigenvectors = Eigen::Matrix3f::Identity(); ///< columns match eigenvalues
+  Eigen::Vector3f pca_normal = Eigen::Vector3f::UnitZ();    ///< smallest eigenvector, facing the sensor
+  Eigen::Vector3f mean_normal = Eigen::Vector3f::UnitZ();   ///< mean of point normals (unit), or pca_normal
+  Eigen::Vector3f min = Eigen::Vector3f::Zero();            ///< axis-aligned bounds
+  Eigen::Vector3f max = Eigen::Vector3f::Zero();
+
+  /// Extent along the second principal axis, sqrt(12 lambda_1): a part's width (metres).
+  float width_m() const;
+  /// True for a planar patch whose normal is within acos(min_abs_nz) of vertical.
+  bool horizontal(float min_abs_nz = 0.85f) const;
+};
+
+/// Points of segment s: view.segment_points[view.segment_offsets[s] .. [s+1]).
+Eigen::Vector3f SegmentPoint(const affmap_segmented_view& view, uint32_t index);
+
+/// Statistics of every segment of the view.
+std::vector<SegmentStats> ComputeSegmentStats(const affmap_segmented_view& view);
+
+/// Integer voxel coordinates packed into one key (21 bits per axis).
+int64_t VoxelKey(int x, int y, int z);
+/// The voxel of a point at a resolution.
+Eigen::Vector3i VoxelOf(const Eigen::Vector3f& p, float resolution_m);
+
+/// One voxel of one segment: the voxel-downsampled form of a view.
+struct SegmentVoxel {
+  Eigen::Vector3i cell;
+  Eigen::Vector3f mean;  ///< mean of the segment's points in the voxel
+  uint32_t segment;
+};
+
+/// Every (segment, voxel) pair with at least one point, at a resolution.
+std::vector<SegmentVoxel> VoxeliseSegments(const affmap_segmented_view& view, float resolution_m);
+
+/// A neighbouring segment and the shortest distance between the two (from voxel means).
+struct SegmentNeighbour {
+  uint32_t segment;
+  float distance_m;
+};
+
+/// For each segment, the segments within threshold_m (shortest distance between their voxel
+/// means at resolution_m), in increasing segment order.
+std::vector<std::vector<SegmentNeighbour>> FindNeighbourSegments(
+    const std::vector<SegmentVoxel>& voxels, size_t num_segments, float threshold_m);
+
+}  // namespace affmap::plugins

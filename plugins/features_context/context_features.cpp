@@ -1,0 +1,105 @@
+// Object-context features: the evidence the labelling rules depend on, measured on object
+// hypotheses (segments grouped by adjacency, split where one thing stands on another; see
+// object_hypotheses.h) and copied to every segment of the object. Labels belong to objects, and
+// so does what decides them: what rests on it, what stands next to it, how big the whole is.
+// Features (base frame, metres): role_floor, role_wall (0/1); object_log_segments,
+// object_log_cells; object_z_min, object_z_max, object_height; footprint_long, footprint_short;
+// object_on_floor (z_min under 0.05); object_supporters, object_load (counts); lift_log_hits;
+// push_log_hits_<dir>, push_free_<dir> (first blocked shift, clearance + voxel when free),
+// push_log_hits_above_<dir> for front, left, back, right; part_min_width, part_log_thin; and
+// rule_<label>: the spec's six rules applied to this evidence (0/1).
+#include <cmath>
+#include <nlohmann/json.hpp>
+#include <stdexcept>
+
+#include "feature_plugin.h"
+#include "object_hypotheses.h"
+
+namespace affmap::plugins {
+namespace {
+
+constexpr const char* kDirectionNames[] = {"front", "left", "back", "right"};
+constexpr const char* kRuleNames[] = {"pushable_forward", "pushable_backward", "pushable_left",
+                                      "pushable_right", "liftable", "graspable"};
+// Evidence index per label: push directions are front, left, back, right in the evidence but
+// forward, backward, left, right in the label order.
+constexpr int kPushEvidenceOfLabel[] = {0, 2, 1, 3};
+
+ProfileLimits LimitsFromJson(const char* text) {
+  ProfileLimits limits;
+  if (text == nullptr) return limits;
+  const auto j = nlohmann::json::parse(text);
+  limits.block_clearance_m = j.value("block_clearance", limits.block_clearance_m);
+  limits.lift_clearance_m = j.value("lift_clearance", limits.lift_clearance_m);
+  limits.lift_max_footprint_m = j.value("lift_max_footprint", limits.lift_max_footprint_m);
+  limits.lift_max_height_m = j.value("lift_max_height", limits.lift_max_height_m);
+  limits.grip_max_width_m = j.value("grip_max_width", limits.grip_max_width_m);
+  limits.reach_min_z_m = j.value("reach_min_z", limits.reach_min_z_m);
+  limits.reach_max_z_m = j.value("reach_max_z", limits.reach_max_z_m);
+  limits.support_tolerance_m = j.value("support_tolerance", limits.support_tolerance_m);
+  return limits;
+}
+
+class ContextFeatures {
+ public:
+  explicit ContextFeatures(const std::string& config_json) {
+    const auto j = nlohmann::json::parse(config_json);
+    config_.voxel_m = j.value("voxel_m", config_.voxel_m);
+    if (!(config_.voxel_m >= 0.005f && config_.voxel_m <= 0.2f)) {
+      throw std::invalid_argument("voxel_m must be in [0.005, 0.2]");
+    }
+    names_ = {"role_floor", "role_wall", "object_log_segments", "object_log_cells",
+              "object_z_min", "object_z_max", "object_height", "footprint_long",
+              "footprint_short", "object_on_floor", "object_supporters", "object_load",
+              "lift_log_hits"};
+    for (const char* d : kDirectionNames) names_.push_back(std::string("push_log_hits_") + d);
+    for (const char* d : kDirectionNames) names_.push_back(std::string("push_free_") + d);
+    for (const char* d : kDirectionNames) names_.push_back(std::string("push_log_hits_above_") + d);
+    names_.push_back("part_min_width");
+    names_.push_back("part_log_thin");
+    for (const char* r : kRuleNames) names_.push_back(std::string("rule_") + r);
+  }
+
+  const std::vector<std::string>& names() const { return names_; }
+
+  void Compute(const affmap_segmented_view& view, float* out) const {
+    const auto stats = ComputeSegmentStats(view);
+    const ViewHypotheses hypotheses =
+        BuildHypotheses(view, stats, LimitsFromJson(view.robot_profile_json), config_);
+    for (size_t s = 0; s < view.num_segments; ++s) {
+      WriteRow(hypotheses, s, out + s * names_.size());
+    }
+  }
+
+ private:
+  void WriteRow(const ViewHypotheses& h, size_t s, float* row) const {
+    const ObjectHypothesis& o = h.objects[h.segment_object[s]];
+    std::vector<float> values = {
+        h.roles[s] == SegmentRole::kFloor ? 1.f : 0.f,
+        h.roles[s] == SegmentRole::kWall ? 1.f : 0.f,
+        std::log1p(static_cast<float>(o.segments.size())),
+        std::log1p(static_cast<float>(o.num_cells)),
+        o.z_min_m, o.z_max_m, o.z_max_m - o.z_min_m, o.footprint_long_m, o.footprint_short_m,
+        o.z_min_m < 0.05f ? 1.f : 0.f,
+        static_cast<float>(o.num_supporters), static_cast<float>(o.num_load),
+        std::log1p(static_cast<float>(o.lift_hits))};
+    for (int d = 0; d < 4; ++d) values.push_back(std::log1p(static_cast<float>(o.push_hits[d])));
+    for (int d = 0; d < 4; ++d) values.push_back(o.push_free_m[d]);
+    for (int d = 0; d < 4; ++d) values.push_back(std::log1p(static_cast<float>(o.push_hits_above[d])));
+    values.push_back(o.min_part_width_m);
+    values.push_back(std::log1p(static_cast<float>(o.thin_parts)));
+    for (int label = 0; label < 6; ++label) {
+      const bool rule = label < 4 ? o.rule[kPushEvidenceOfLabel[label]] : o.rule[label];
+      values.push_back(!o.is_static && rule ? 1.f : 0.f);
+    }
+    std::copy(values.begin(), values.end(), row);
+  }
+
+  HypothesisConfig config_;
+  std::vector<std::string> names_;
+};
+
+}  // namespace
+}  // namespace affmap::plugins
+
+AFFMAP_DEFINE_FEATURE_PLUGIN(features_context, "1.0.0", affmap::plugins::ContextFeatures)

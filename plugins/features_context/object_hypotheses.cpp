@@ -1,0 +1,294 @@
+#include "object_hypotheses.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <set>
+#include <unordered_map>
+#include <unordered_set>
+
+namespace affmap::plugins {
+namespace {
+
+constexpr int kDirections[4][2] = {{1, 0}, {0, 1}, {-1, 0}, {0, -1}};  // front, left, back, right
+
+SegmentRole RoleOf(const SegmentStats& s, const HypothesisConfig& config) {
+  if (s.max.z() < config.ignore_below_z_m) return SegmentRole::kFloor;
+  if (s.horizontal() && s.centroid.z() < config.floor_max_z_m) return SegmentRole::kFloor;
+  const bool vertical = std::abs(s.pca_normal.z()) < 0.2f && s.eigenvalues(2) < 0.1f * s.eigenvalues(1);
+  const float span_z = s.max.z() - s.min.z();
+  if (vertical && (s.max.z() > config.wall_min_top_z_m || span_z > config.wall_min_span_z_m)) {
+    return SegmentRole::kWall;
+  }
+  return SegmentRole::kMovable;
+}
+
+struct UnionFind {
+  std::vector<int> parent;
+  explicit UnionFind(size_t n) : parent(n) { std::iota(parent.begin(), parent.end(), 0); }
+  int Find(int x) {
+    while (parent[x] != x) x = parent[x] = parent[parent[x]];
+    return x;
+  }
+  void Join(int a, int b) { parent[Find(a)] = Find(b); }
+};
+
+/// Which segments occupy each voxel.
+class OccupancyGrid {
+ public:
+  explicit OccupancyGrid(const std::vector<SegmentVoxel>& voxels) {
+    for (const SegmentVoxel& v : voxels) {
+      auto& list = cells_[VoxelKey(v.cell.x(), v.cell.y(), v.cell.z())];
+      if (std::find(list.begin(), list.end(), v.segment) == list.end()) list.push_back(v.segment);
+    }
+  }
+  /// Segments in a cell (empty when none).
+  const std::vector<uint32_t>& At(const Eigen::Vector3i& c) const {
+    auto it = cells_.find(VoxelKey(c.x(), c.y(), c.z()));
+    return it == cells_.end() ? empty_ : it->second;
+  }
+
+ private:
+  std::unordered_map<int64_t, std::vector<uint32_t>> cells_;
+  std::vector<uint32_t> empty_;
+};
+
+std::vector<std::pair<uint32_t, uint32_t>> AdjacentPairs(const std::vector<SegmentVoxel>& voxels,
+                                                         const OccupancyGrid& grid) {
+  std::unordered_set<uint64_t> seen;
+  std::vector<std::pair<uint32_t, uint32_t>> pairs;
+  for (const SegmentVoxel& v : voxels) {
+    for (int dz = -1; dz <= 1; ++dz)
+      for (int dy = -1; dy <= 1; ++dy)
+        for (int dx = -1; dx <= 1; ++dx) {
+          for (uint32_t other : grid.At(v.cell + Eigen::Vector3i(dx, dy, dz))) {
+            if (other <= v.segment) continue;
+            const uint64_t key = (static_cast<uint64_t>(v.segment) << 32) | other;
+            if (seen.insert(key).second) pairs.emplace_back(v.segment, other);
+          }
+        }
+  }
+  return pairs;
+}
+
+/// +1 when b stands entirely above a, -1 when a stands entirely above b, 0 otherwise.
+int StackOrder(const SegmentStats& a, const SegmentStats& b, float tolerance) {
+  if (b.min.z() >= a.max.z() - tolerance && b.max.z() > a.max.z() + tolerance) return 1;
+  if (a.min.z() >= b.max.z() - tolerance && a.max.z() > b.max.z() + tolerance) return -1;
+  return 0;
+}
+
+/// A contact where the upper segment rests on the lower one, rather than being its top.
+/// A horizontal surface over vertical ones is a top on legs or sides; anything else over a
+/// horizontal surface, or a vertical part over another, stands on it.
+bool IsSupportContact(const SegmentStats& lower, const SegmentStats& upper) {
+  return !upper.horizontal() || lower.horizontal();
+}
+
+struct Footprint {
+  float long_m = 0, short_m = 0;
+};
+
+Footprint MinimalRectangle(const std::vector<Eigen::Vector2f>& points) {
+  Footprint best{INFINITY, INFINITY};
+  float best_area = INFINITY;
+  for (int step = 0; step < 30; ++step) {
+    const float yaw = static_cast<float>(step * M_PI / 60.0);  // 0 .. 87 degrees
+    const Eigen::Vector2f axis(std::cos(yaw), std::sin(yaw)), normal(-axis.y(), axis.x());
+    float min_a = INFINITY, max_a = -INFINITY, min_b = INFINITY, max_b = -INFINITY;
+    for (const auto& p : points) {
+      const float a = p.dot(axis), b = p.dot(normal);
+      min_a = std::min(min_a, a), max_a = std::max(max_a, a);
+      min_b = std::min(min_b, b), max_b = std::max(max_b, b);
+    }
+    const float area = (max_a - min_a) * (max_b - min_b);
+    if (area < best_area) {
+      best_area = area;
+      best = {std::max(max_a - min_a, max_b - min_b), std::min(max_a - min_a, max_b - min_b)};
+    }
+  }
+  return points.empty() ? Footprint{} : best;
+}
+
+class HypothesisBuilder {
+ public:
+  HypothesisBuilder(const affmap_segmented_view& view, const std::vector<SegmentStats>& stats,
+                    const ProfileLimits& limits, const HypothesisConfig& config)
+      : view_(view), stats_(stats), limits_(limits), config_(config),
+        voxels_(VoxeliseSegments(view, config.voxel_m)), grid_(voxels_) {}
+
+  ViewHypotheses Build() {
+    out_.roles.resize(stats_.size());
+    for (size_t s = 0; s < stats_.size(); ++s) out_.roles[s] = RoleOf(stats_[s], config_);
+    GroupSegments();
+    CollectCells();
+    for (size_t o = 0; o < out_.objects.size(); ++o) {
+      if (!out_.objects[o].is_static) MeasureEvidence(static_cast<int>(o));
+    }
+    return std::move(out_);
+  }
+
+ private:
+  bool Movable(uint32_t s) const { return out_.roles[s] == SegmentRole::kMovable; }
+
+  void GroupSegments() {
+    UnionFind components(stats_.size());
+    std::vector<std::pair<uint32_t, uint32_t>> support;  // (lower, upper)
+    for (auto [a, b] : AdjacentPairs(voxels_, grid_)) {
+      if (!Movable(a) || !Movable(b)) continue;
+      const int order = StackOrder(stats_[a], stats_[b], config_.stack_tolerance_m);
+      if (order == 0) {
+        components.Join(a, b);
+        continue;
+      }
+      const uint32_t lower = order > 0 ? a : b, upper = order > 0 ? b : a;
+      if (IsSupportContact(stats_[lower], stats_[upper])) {
+        support.emplace_back(lower, upper);
+      } else {
+        components.Join(a, b);
+      }
+    }
+    std::unordered_map<int, int> object_of_root;
+    out_.segment_object.assign(stats_.size(), -1);
+    for (uint32_t s = 0; s < stats_.size(); ++s) {
+      const int root = Movable(s) ? components.Find(s) : -1 - static_cast<int>(s);
+      auto [it, inserted] = object_of_root.try_emplace(root, static_cast<int>(out_.objects.size()));
+      if (inserted) {
+        out_.objects.emplace_back();
+        out_.objects.back().is_static = !Movable(s);
+      }
+      out_.segment_object[s] = it->second;
+      out_.objects[it->second].segments.push_back(s);
+    }
+    supporters_.assign(out_.objects.size(), {});
+    load_.assign(out_.objects.size(), {});
+    for (auto [lower, upper] : support) {
+      const int lo = out_.segment_object[lower], up = out_.segment_object[upper];
+      if (lo == up) continue;
+      supporters_[up].insert(lo);
+      load_[lo].insert(up);
+    }
+    for (size_t o = 0; o < out_.objects.size(); ++o) {
+      out_.objects[o].num_supporters = static_cast<int>(supporters_[o].size());
+      out_.objects[o].num_load = static_cast<int>(load_[o].size());
+    }
+  }
+
+  void CollectCells() {
+    object_cells_.assign(out_.objects.size(), {});
+    std::vector<std::unordered_set<int64_t>> seen(out_.objects.size());
+    std::vector<std::vector<Eigen::Vector2f>> footprint_points(out_.objects.size());
+    for (const SegmentVoxel& v : voxels_) {
+      const int o = out_.segment_object[v.segment];
+      if (seen[o].insert(VoxelKey(v.cell.x(), v.cell.y(), v.cell.z())).second) {
+        object_cells_[o].push_back(v.cell);
+        footprint_points[o].push_back(v.mean.head<2>());
+      }
+    }
+    for (size_t o = 0; o < out_.objects.size(); ++o) {
+      ObjectHypothesis& object = out_.objects[o];
+      object.num_cells = static_cast<int>(object_cells_[o].size());
+      object.z_min_m = INFINITY, object.z_max_m = -INFINITY;
+      for (uint32_t s : object.segments) {
+        object.z_min_m = std::min(object.z_min_m, stats_[s].min.z());
+        object.z_max_m = std::max(object.z_max_m, stats_[s].max.z());
+      }
+      const Footprint footprint = MinimalRectangle(footprint_points[o]);
+      object.footprint_long_m = footprint.long_m;
+      object.footprint_short_m = footprint.short_m;
+    }
+  }
+
+  /// True when the cell holds a segment of another object that may block object o.
+  bool Blocks(int o, const Eigen::Vector3i& cell) const {
+    if ((cell.z() + 0.5f) * config_.voxel_m < config_.ignore_below_z_m) return false;
+    for (uint32_t s : grid_.At(cell)) {
+      if (out_.roles[s] == SegmentRole::kFloor) continue;
+      const int other = out_.segment_object[s];
+      if (other == o || supporters_[o].count(other) || load_[o].count(other)) continue;
+      return true;
+    }
+    return false;
+  }
+
+  void MeasurePushes(int o, ObjectHypothesis& object) {
+    const int steps = std::max(1, static_cast<int>(std::lround(limits_.block_clearance_m / config_.voxel_m)));
+    const int above_steps = static_cast<int>(std::lround(config_.above_search_m / config_.voxel_m));
+    const int top_cell = static_cast<int>(std::floor(object.z_max_m / config_.voxel_m));
+    for (int d = 0; d < 4; ++d) {
+      int first_hit = steps + 1, hits = 0, hits_above = 0;
+      for (const Eigen::Vector3i& cell : object_cells_[o]) {
+        if ((cell.z() + 0.5f) * config_.voxel_m < config_.ignore_below_z_m) continue;
+        for (int k = 1; k <= steps; ++k) {
+          const Eigen::Vector3i moved = cell + Eigen::Vector3i(k * kDirections[d][0], k * kDirections[d][1], 0);
+          if (Blocks(o, moved)) {
+            ++hits;
+            first_hit = std::min(first_hit, k);
+          }
+          if (cell.z() < top_cell - 1) continue;
+          for (int j = 1; j <= above_steps; ++j) hits_above += Blocks(o, moved + Eigen::Vector3i(0, 0, j));
+        }
+      }
+      object.push_hits[d] = hits;
+      object.push_hits_above[d] = hits_above;
+      object.push_free_m[d] = first_hit * config_.voxel_m;
+    }
+  }
+
+  void MeasureLift(int o, ObjectHypothesis& object) {
+    const int steps = std::max(1, static_cast<int>(std::lround(limits_.lift_clearance_m / config_.voxel_m)));
+    int hits = 0;
+    for (const Eigen::Vector3i& cell : object_cells_[o]) {
+      for (int k = 1; k <= steps; ++k) hits += Blocks(o, cell + Eigen::Vector3i(0, 0, k));
+    }
+    object.lift_hits = hits + static_cast<int>(load_[o].size());
+  }
+
+  void MeasureParts(ObjectHypothesis& object) {
+    object.min_part_width_m = 1.f;
+    object.thin_parts = 0;
+    for (uint32_t s : object.segments) {
+      if (stats_[s].max.z() < limits_.reach_min_z_m || stats_[s].num_points < 4) continue;
+      const float width = std::min(stats_[s].width_m(), 1.f);
+      object.min_part_width_m = std::min(object.min_part_width_m, width);
+      object.thin_parts += width <= limits_.grip_max_width_m;
+    }
+  }
+
+  void ApplyRules(ObjectHypothesis& object) const {
+    const bool reach = object.z_max_m >= limits_.reach_min_z_m && object.z_min_m <= limits_.reach_max_z_m;
+    for (int d = 0; d < 4; ++d) object.rule[d] = reach && object.push_hits[d] == 0;
+    const float height = object.z_max_m - std::max(0.f, object.z_min_m - limits_.support_tolerance_m);
+    object.rule[4] = object.lift_hits == 0 && object.footprint_long_m <= limits_.lift_max_footprint_m &&
+                     height <= limits_.lift_max_height_m;
+    object.rule[5] = object.thin_parts > 0;
+  }
+
+  void MeasureEvidence(int o) {
+    ObjectHypothesis& object = out_.objects[o];
+    MeasurePushes(o, object);
+    MeasureLift(o, object);
+    MeasureParts(object);
+    ApplyRules(object);
+  }
+
+  const affmap_segmented_view& view_;
+  const std::vector<SegmentStats>& stats_;
+  ProfileLimits limits_;
+  HypothesisConfig config_;
+  std::vector<SegmentVoxel> voxels_;
+  OccupancyGrid grid_;
+  ViewHypotheses out_;
+  std::vector<std::set<int>> supporters_, load_;
+  std::vector<std::vector<Eigen::Vector3i>> object_cells_;
+};
+
+}  // namespace
+
+ViewHypotheses BuildHypotheses(const affmap_segmented_view& view,
+                               const std::vector<SegmentStats>& stats, const ProfileLimits& limits,
+                               const HypothesisConfig& config) {
+  return HypothesisBuilder(view, stats, limits, config).Build();
+}
+
+}  // namespace affmap::plugins

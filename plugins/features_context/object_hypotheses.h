@@ -1,0 +1,69 @@
+// Object hypotheses of one view: segments grouped into the objects they most likely belong to,
+// and the geometric evidence the labelling rules ask about (what blocks a push or a lift, how big
+// the whole thing is, whether it has a thin part). Base frame, metres.
+#pragma once
+
+#include <Eigen/Core>
+#include <array>
+#include <vector>
+
+#include "segment_geometry.h"
+
+namespace affmap::plugins {
+
+/// What a segment is taken to be before grouping.
+enum class SegmentRole { kFloor, kWall, kMovable };
+
+/// The robot profile constants the evidence is measured against (the spec's names, metres).
+struct ProfileLimits {
+  float block_clearance_m = 0.10f;
+  float lift_clearance_m = 0.10f;
+  float lift_max_footprint_m = 0.60f;
+  float lift_max_height_m = 0.80f;
+  float grip_max_width_m = 0.08f;
+  float reach_min_z_m = 0.10f;
+  float reach_max_z_m = 1.60f;
+  float support_tolerance_m = 0.02f;
+};
+
+/// Tuning of the grouping; lengths in metres.
+struct HypothesisConfig {
+  float voxel_m = 0.02f;             ///< occupancy grid resolution
+  float floor_max_z_m = 0.05f;       ///< horizontal segments below this are floor
+  float ignore_below_z_m = 0.04f;    ///< cells this low are floor noise for sweeps
+  float wall_min_top_z_m = 1.5f;     ///< vertical planes reaching this high are walls
+  float wall_min_span_z_m = 1.2f;    ///< ... or spanning this much height
+  float stack_tolerance_m = 0.03f;   ///< "entirely above": lowest point over the other's top minus this
+  float above_search_m = 0.30f;      ///< how far above the top a push sweep also looks
+};
+
+/// One object hypothesis and its evidence.
+struct ObjectHypothesis {
+  std::vector<uint32_t> segments;
+  bool is_static = false;  ///< floor or wall
+  float z_min_m = 0, z_max_m = 0;
+  float footprint_long_m = 0, footprint_short_m = 0;  ///< minimal-area rectangle sides
+  int num_cells = 0;
+  int num_supporters = 0, num_load = 0;
+  int lift_hits = 0;                         ///< other cells met moving up by lift_clearance
+  std::array<int, 4> push_hits{};            ///< front, left, back, right (base frame)
+  std::array<float, 4> push_free_m{};        ///< first blocked shift, or clearance + voxel
+  std::array<int, 4> push_hits_above{};      ///< the same sweep extended upwards (occlusion)
+  float min_part_width_m = 1.f;              ///< thinnest reachable segment
+  int thin_parts = 0;                        ///< reachable segments at most grip_max_width wide
+  std::array<bool, 6> rule{};                ///< the spec's rules applied to this evidence
+};
+
+/// The grouping of a view: each segment's object and role.
+struct ViewHypotheses {
+  std::vector<SegmentRole> roles;
+  std::vector<int> segment_object;
+  std::vector<ObjectHypothesis> objects;
+};
+
+/// Groups the segments of a view into objects and measures their evidence.
+ViewHypotheses BuildHypotheses(const affmap_segmented_view& view,
+                               const std::vector<SegmentStats>& stats,
+                               const ProfileLimits& limits, const HypothesisConfig& config);
+
+}  // namespace affmap::plugins

@@ -1,0 +1,74 @@
+// `affmap train --scenes DIR... --out MODEL [--folds K] [--l2 L]`: Table II from k-fold
+// cross-validation grouped by scene, then a model trained on every scene.
+#include <cstdio>
+#include <iostream>
+
+#include "app/cli/pipeline_setup.h"
+#include "learning/classifier.h"
+#include "learning/cross_validation.h"
+#include "learning/model_file.h"
+
+namespace affmap::cli {
+namespace {
+
+const char* kUsage = "affmap train --scenes DIR... --out MODEL [--folds K] [--l2 LAMBDA]";
+
+ModelFile DescribeModel(const LabelledRows& rows, const Classifier& classifier,
+                        const RobotProfile& profile) {
+  ModelFile model;
+  model.classifier_name = classifier.name();
+  model.classifier_version = classifier.version();
+  model.feature_names = rows.feature_names;
+  model.robot_profile = profile;
+  model.training.scenes = rows.scene_names;
+  model.training.segments = rows.truth.size();
+  model.training.created_at = CurrentUtcTimestamp();
+  model.parameters = classifier.parameters();
+  return model;
+}
+
+}  // namespace
+
+int RunTrain(const Args& args) {
+  auto parsed = ParsedArgs::Parse(args, {"scenes", "out", "folds", "l2"});
+  if (!parsed.ok()) return UsageError("train", parsed.status().message(), kUsage);
+  const auto scenes = parsed->values("scenes");
+  const auto out = parsed->value("out");
+  auto folds = parsed->integer("folds", 4);
+  if (scenes.empty() || !out) return UsageError("train", "--scenes and --out are required", kUsage);
+  if (!folds.ok()) return UsageError("train", folds.status().message(), kUsage);
+  double l2 = 1.0;
+  if (auto text = parsed->value("l2")) l2 = std::atof(text->c_str());
+
+  PipelineConfig config;
+  auto extractor = MakeDefaultExtractor(config);
+  if (!extractor.ok()) return Failure("train", extractor.status());
+  auto rows = LoadLabelledRows(scenes, *extractor, config);
+  if (!rows.ok()) return Failure("train", rows.status());
+  std::fprintf(stderr, "%zu segments from %zu scenes, %zu features\n", rows->truth.size(),
+               rows->scene_names.size(), rows->feature_names.size());
+  const nlohmann::json options = {{"l2", l2}};
+
+  nlohmann::json metrics = nlohmann::json::object();
+  if (*folds >= 2) {
+    auto cv = CrossValidate(rows->features, rows->truth, rows->group, static_cast<int>(*folds),
+                            DefaultClassifierDescriptor(), options);
+    if (!cv.ok()) return Failure("train", cv.status());
+    std::printf("Table II: %lld-fold cross-validation by scene, %zu segments\n%s\n", *folds,
+                rows->truth.size(), FormatTable2(cv->table).c_str());
+    metrics = {{"cross_validation", Table2ToJson(cv->table)}, {"folds", *folds}};
+  }
+  auto classifier = Classifier::Create(DefaultClassifierDescriptor());
+  if (!classifier.ok()) return Failure("train", classifier.status());
+  if (Status trained = classifier->Train(rows->features, rows->truth, options); !trained.ok()) {
+    return Failure("train", trained);
+  }
+  auto scene = LoadScene(*FindSceneFolders({scenes.front()})->begin());
+  ModelFile model = DescribeModel(*rows, *classifier, scene.ok() ? scene->profile : RobotProfile{});
+  model.metrics = metrics;
+  if (Status saved = SaveModelFile(model, *out); !saved.ok()) return Failure("train", saved);
+  std::fprintf(stderr, "model written to %s\n", out->c_str());
+  return 0;
+}
+
+}  // namespace affmap::cli

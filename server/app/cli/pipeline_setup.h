@@ -1,0 +1,20 @@
+// What several commands share: the pipeline's feature extractor and labelled rows of scenes.
+#pragma once
+
+#include <filesystem>
+#include <vector>
+
+#include "app/cli/arg_parser.h"
+#include "pipeline/labelled_rows.h"
+
+namespace affmap::cli {
+
+/// The built-in feature plugins with the default pipeline configuration.
+Result<FeatureExtractor> MakeDefaultExtractor(const PipelineConfig& config);
+
+/// Labelled rows of every scene under the given roots (scene folders or folders of them).
+Result<LabelledRows> LoadLabelledRows(const std::vector<std::string>& roots,
+                                      const FeatureExtractor& extractor,
+                                      const PipelineConfig& config);
+
+}  // namespace affmap::cli

@@ -1,0 +1,36 @@
+#include "pipeline/affordance_model.h"
+
+#include <string_view>
+
+namespace affmap {
+
+/// Defined in the generated embedded_model.cpp (empty when the build had no default model).
+extern const std::string_view kEmbeddedDefaultModelJson;
+
+Result<AffordanceModel> AffordanceModel::Create(ModelFile model,
+                                                const std::vector<std::string>& feature_names) {
+  if (Status layout = CheckFeatureLayout(model, feature_names); !layout.ok()) return layout;
+  const affmap_plugin_descriptor* descriptor = DefaultClassifierDescriptor();
+  if (model.classifier_name != descriptor->name) {
+    return Status(ErrorCode::kUnsupported, "model needs classifier " + model.classifier_name +
+                                               ", this build has " + descriptor->name);
+  }
+  auto classifier = Classifier::Create(descriptor);
+  if (!classifier.ok()) return classifier.status();
+  if (Status loaded = classifier->Load(model.parameters); !loaded.ok()) return loaded;
+  return AffordanceModel(std::move(model), std::move(classifier).value());
+}
+
+Result<std::vector<LabelProbabilities>> AffordanceModel::Predict(
+    const Eigen::MatrixXf& features) const {
+  return classifier_.Predict(features);
+}
+
+Result<ModelFile> EmbeddedDefaultModel() {
+  if (kEmbeddedDefaultModelJson.empty()) {
+    return Status(ErrorCode::kNotFound, "this build has no embedded default model");
+  }
+  return ParseModelFile(kEmbeddedDefaultModelJson);
+}
+
+}  // namespace affmap

@@ -1,0 +1,34 @@
+// A trained model ready to predict: the model file, its classifier plugin instance, and the
+// check that the pipeline's features are the ones it was trained on.
+#pragma once
+
+#include <Eigen/Core>
+#include <vector>
+
+#include "core/labels.h"
+#include "learning/classifier.h"
+#include "learning/model_file.h"
+
+namespace affmap {
+
+/// A loaded model; predicts label probabilities for feature rows of its layout.
+class AffordanceModel {
+ public:
+  /// Loads a model against the feature layout a pipeline produces; an error when they differ
+  /// or when its classifier is not one this build has.
+  static Result<AffordanceModel> Create(ModelFile model, const std::vector<std::string>& feature_names);
+  /// Probabilities of the six labels per row.
+  Result<std::vector<LabelProbabilities>> Predict(const Eigen::MatrixXf& features) const;
+  const ModelFile& file() const { return file_; }
+
+ private:
+  AffordanceModel(ModelFile file, Classifier classifier)
+      : file_(std::move(file)), classifier_(std::move(classifier)) {}
+  ModelFile file_;
+  Classifier classifier_;
+};
+
+/// The model compiled into this build (models/default-model.json at build time).
+Result<ModelFile> EmbeddedDefaultModel();
+
+}  // namespace affmap

@@ -1,0 +1,78 @@
+#include "pipeline/feature_extractor.h"
+
+#include <cmath>
+
+namespace affmap {
+namespace {
+
+constexpr size_t kErrorCapacity = 512;
+
+}  // namespace
+
+Result<std::unique_ptr<FeaturePluginInstance>> FeaturePluginInstance::Create(
+    const affmap_plugin_descriptor* descriptor, const std::string& config_json) {
+  if (descriptor == nullptr || descriptor->kind != AFFMAP_PLUGIN_FEATURES ||
+      descriptor->features == nullptr) {
+    return Status(ErrorCode::kInvalidArgument, "not a feature plugin");
+  }
+  char text[kErrorCapacity] = "";
+  affmap_error err{text, sizeof(text)};
+  void* instance = descriptor->create(config_json.c_str(), &err);
+  if (instance == nullptr) {
+    return Status(ErrorCode::kInvalidValue,
+                  std::string("plugin ") + descriptor->name + " refused its configuration: " + text);
+  }
+  return std::unique_ptr<FeaturePluginInstance>(new FeaturePluginInstance(descriptor, instance));
+}
+
+FeaturePluginInstance::FeaturePluginInstance(const affmap_plugin_descriptor* descriptor,
+                                             void* instance)
+    : descriptor_(descriptor), instance_(instance), plugin_name_(descriptor->name) {
+  const size_t count = descriptor_->features->num_features(instance_);
+  for (size_t i = 0; i < count; ++i) {
+    names_.emplace_back(descriptor_->features->feature_name(instance_, i));
+  }
+}
+
+FeaturePluginInstance::~FeaturePluginInstance() { descriptor_->destroy(instance_); }
+
+Status FeaturePluginInstance::Compute(const affmap_segmented_view& view, float* out) const {
+  char text[kErrorCapacity] = "";
+  affmap_error err{text, sizeof(text)};
+  if (descriptor_->features->compute(instance_, &view, out, &err) != 0) {
+    return Status(ErrorCode::kInternal, "feature plugin " + plugin_name_ + " failed: " + text);
+  }
+  return Status::Ok();
+}
+
+Status FeatureExtractor::Add(const affmap_plugin_descriptor* descriptor,
+                             const std::string& config_json) {
+  auto plugin = FeaturePluginInstance::Create(descriptor, config_json);
+  if (!plugin.ok()) return plugin.status();
+  for (const auto& name : (*plugin)->feature_names()) names_.push_back(name);
+  plugins_.push_back(std::move(plugin).value());
+  return Status::Ok();
+}
+
+Result<Eigen::MatrixXf> FeatureExtractor::Compute(const affmap_segmented_view& view) const {
+  Eigen::MatrixXf features(static_cast<Eigen::Index>(view.num_segments),
+                           static_cast<Eigen::Index>(names_.size()));
+  Eigen::Index column = 0;
+  std::vector<float> block;
+  for (const auto& plugin : plugins_) {
+    const size_t width = plugin->feature_names().size();
+    block.assign(view.num_segments * width, 0.f);
+    if (Status status = plugin->Compute(view, block.data()); !status.ok()) return status;
+    for (size_t s = 0; s < view.num_segments; ++s) {
+      for (size_t f = 0; f < width; ++f) {
+        const float value = block[s * width + f];
+        features(static_cast<Eigen::Index>(s), column + static_cast<Eigen::Index>(f)) =
+            std::isfinite(value) ? value : 0.f;
+      }
+    }
+    column += static_cast<Eigen::Index>(width);
+  }
+  return features;
+}
+
+}  // namespace affmap

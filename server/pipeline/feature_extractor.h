@@ -1,0 +1,52 @@
+// The feature plugins of a pipeline, run one after another; their columns concatenated.
+#pragma once
+
+#include <Eigen/Core>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "core/status.h"
+#include "sdk/affmap_plugin.h"
+
+namespace affmap {
+
+/// One created feature plugin instance; destroys it when dropped.
+class FeaturePluginInstance {
+ public:
+  /// Creates an instance of a feature plugin with a JSON configuration text.
+  static Result<std::unique_ptr<FeaturePluginInstance>> Create(
+      const affmap_plugin_descriptor* descriptor, const std::string& config_json);
+  ~FeaturePluginInstance();
+  FeaturePluginInstance(const FeaturePluginInstance&) = delete;
+  FeaturePluginInstance& operator=(const FeaturePluginInstance&) = delete;
+
+  const std::string& plugin_name() const { return plugin_name_; }
+  const std::vector<std::string>& feature_names() const { return names_; }
+  /// Writes num_segments x feature_names().size() values, row-major.
+  Status Compute(const affmap_segmented_view& view, float* out) const;
+
+ private:
+  FeaturePluginInstance(const affmap_plugin_descriptor* descriptor, void* instance);
+  const affmap_plugin_descriptor* descriptor_;
+  void* instance_;
+  std::string plugin_name_;
+  std::vector<std::string> names_;
+};
+
+/// The ordered feature plugins of a pipeline.
+class FeatureExtractor {
+ public:
+  /// Adds a plugin; its features follow those of the plugins added before.
+  Status Add(const affmap_plugin_descriptor* descriptor, const std::string& config_json = "{}");
+  /// All feature names, in column order.
+  const std::vector<std::string>& feature_names() const { return names_; }
+  /// The features of every segment of a view: num_segments x feature_names().size().
+  Result<Eigen::MatrixXf> Compute(const affmap_segmented_view& view) const;
+
+ private:
+  std::vector<std::unique_ptr<FeaturePluginInstance>> plugins_;
+  std::vector<std::string> names_;
+};
+
+}  // namespace affmap

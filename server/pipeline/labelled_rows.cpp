@@ -1,0 +1,94 @@
+#include "pipeline/labelled_rows.h"
+
+#include <ostream>
+#include <unordered_map>
+
+#include "cloud_io/cloud_decode.h"
+
+namespace affmap {
+
+std::vector<uint32_t> MajorityObjectPerSegment(const Segmentation& segmentation,
+                                               const std::vector<uint32_t>& point_labels) {
+  std::vector<std::unordered_map<uint32_t, int>> votes(segmentation.num_segments());
+  for (size_t i = 0; i < segmentation.point_segment.size() && i < point_labels.size(); ++i) {
+    const int32_t segment = segmentation.point_segment[i];
+    if (segment >= 0 && point_labels[i] != 0) ++votes[segment][point_labels[i]];
+  }
+  std::vector<uint32_t> majority(votes.size(), 0);
+  for (size_t s = 0; s < votes.size(); ++s) {
+    int best = 0;
+    for (const auto& [object, count] : votes[s]) {
+      if (count > best || (count == best && object < majority[s])) {
+        best = count;
+        majority[s] = object;
+      }
+    }
+  }
+  return majority;
+}
+
+namespace {
+
+struct RowBuffer {
+  std::vector<std::vector<float>> features;
+  LabelledRows rows;
+};
+
+Status AddView(const Scene& scene, int scene_index, int view_index, const FeatureExtractor& extractor,
+               const PipelineConfig& config, RowBuffer& buffer) {
+  const SceneView& view = scene.views[view_index];
+  auto cloud = ReadCloudFile(scene.folder / view.file);
+  if (!cloud.ok()) return Status(cloud.status().code(), view.file + ": " + cloud.status().message());
+  if (!cloud->has_label()) {
+    return Status(ErrorCode::kInvalidArgument, view.file + " has no label field");
+  }
+  auto segmented = SegmentView(*cloud, view.T_base_sensor, scene.profile, config);
+  if (!segmented.ok()) return segmented.status();
+  auto features = ComputeFeatures(*segmented, *cloud, extractor);
+  if (!features.ok()) return features.status();
+  const auto majority = MajorityObjectPerSegment(segmented->segmentation, cloud->label);
+  for (size_t s = 0; s < majority.size(); ++s) {
+    const SceneObject* object = scene.FindObject(majority[s]);
+    if (object == nullptr || !object->evaluate) continue;
+    const Eigen::VectorXf row = features->row(static_cast<Eigen::Index>(s)).transpose();
+    buffer.features.emplace_back(row.data(), row.data() + row.size());
+    buffer.rows.truth.push_back(object->labels);
+    buffer.rows.group.push_back(scene_index);
+    buffer.rows.origin.push_back({scene_index, view_index, static_cast<int>(s), object->id});
+  }
+  return Status::Ok();
+}
+
+}  // namespace
+
+Result<LabelledRows> BuildLabelledRows(const std::vector<std::filesystem::path>& scene_folders,
+                                       const FeatureExtractor& extractor,
+                                       const PipelineConfig& config, std::ostream& progress) {
+  RowBuffer buffer;
+  buffer.rows.feature_names = extractor.feature_names();
+  for (size_t i = 0; i < scene_folders.size(); ++i) {
+    auto scene = LoadScene(scene_folders[i]);
+    if (!scene.ok()) return scene.status();
+    if (scene->objects.empty()) {
+      return Status(ErrorCode::kInvalidArgument, scene_folders[i].string() + " has no labelled objects");
+    }
+    const int scene_index = static_cast<int>(buffer.rows.scene_names.size());
+    buffer.rows.scene_names.push_back(scene->name);
+    for (int v = 0; v < static_cast<int>(scene->views.size()); ++v) {
+      if (Status s = AddView(*scene, scene_index, v, extractor, config, buffer); !s.ok()) {
+        return Status(s.code(), scene_folders[i].string() + ": " + s.message());
+      }
+    }
+    progress << "[" << (i + 1) << "/" << scene_folders.size() << "] " << scene->name << ": "
+             << buffer.rows.truth.size() << " segments so far\n";
+  }
+  const size_t cols = buffer.rows.feature_names.size();
+  buffer.rows.features.resize(static_cast<Eigen::Index>(buffer.features.size()),
+                              static_cast<Eigen::Index>(cols));
+  for (size_t r = 0; r < buffer.features.size(); ++r) {
+    for (size_t c = 0; c < cols; ++c) buffer.rows.features(r, c) = buffer.features[r][c];
+  }
+  return std::move(buffer.rows);
+}
+
+}  // namespace affmap

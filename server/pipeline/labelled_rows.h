@@ -1,0 +1,44 @@
+// Labelled feature rows from scene folders: every view is segmented and featurised, and every
+// segment takes the labels of the object owning most of its labelled points (the spec).
+#pragma once
+
+#include <Eigen/Core>
+#include <filesystem>
+#include <iosfwd>
+#include <string>
+#include <vector>
+
+#include "core/scene.h"
+#include "pipeline/view_pipeline.h"
+
+namespace affmap {
+
+/// Where a row came from.
+struct RowOrigin {
+  int scene = 0;    ///< index into LabelledRows::scene_names
+  int view = 0;     ///< view index within the scene
+  int segment = 0;  ///< segment id within the view
+  uint32_t object_id = 0;
+};
+
+/// Feature rows with their ground truth, one per scored segment.
+struct LabelledRows {
+  Eigen::MatrixXf features;         ///< rows x feature columns
+  std::vector<LabelTruth> truth;    ///< one per row
+  std::vector<int> group;           ///< scene index per row (cross-validation groups)
+  std::vector<RowOrigin> origin;    ///< one per row
+  std::vector<std::string> scene_names;
+  std::vector<std::string> feature_names;
+};
+
+/// The majority object id per segment over labelled points (label != 0); 0 when none.
+std::vector<uint32_t> MajorityObjectPerSegment(const Segmentation& segmentation,
+                                               const std::vector<uint32_t>& point_labels);
+
+/// Builds rows from labelled scene folders. Segments whose majority object is missing from
+/// scene.json or marked "evaluate": false are left out. Progress lines go to `progress`.
+Result<LabelledRows> BuildLabelledRows(const std::vector<std::filesystem::path>& scene_folders,
+                                       const FeatureExtractor& extractor,
+                                       const PipelineConfig& config, std::ostream& progress);
+
+}  // namespace affmap

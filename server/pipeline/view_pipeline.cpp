@@ -1,0 +1,108 @@
+#include "pipeline/view_pipeline.h"
+
+#include <chrono>
+#include <nlohmann/json.hpp>
+
+extern "C" const affmap_plugin_descriptor* features_paper_descriptor(void);
+extern "C" const affmap_plugin_descriptor* features_color_descriptor(void);
+extern "C" const affmap_plugin_descriptor* features_context_descriptor(void);
+
+namespace affmap {
+namespace {
+
+class StageTimer {
+ public:
+  StageTimer(StageTimings* timings, const char* stage) : timings_(timings), stage_(stage) {}
+  ~StageTimer() {
+    if (timings_ == nullptr) return;
+    const auto elapsed = std::chrono::steady_clock::now() - start_;
+    (*timings_)[stage_] += std::chrono::duration<double, std::milli>(elapsed).count();
+  }
+
+ private:
+  StageTimings* timings_;
+  const char* stage_;
+  std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
+};
+
+void TransformToBase(const Cloud& cloud, const Segmentation& segmentation, const Pose& T_base_sensor,
+                     SegmentedView& view) {
+  const Eigen::Isometry3f T = T_base_sensor.ToIsometry().cast<float>();
+  const Eigen::Matrix3f R = T.linear();
+  view.points_base.resize(cloud.size());
+  view.normals_base.resize(cloud.size());
+  for (size_t i = 0; i < cloud.size(); ++i) {
+    view.points_base[i] = T * cloud.points[i];
+    view.normals_base[i] = R * segmentation.normals_sensor[i];
+  }
+  view.sensor_origin_base = T.translation();
+}
+
+void FlattenSegments(SegmentedView& view) {
+  const auto& samples = view.segmentation.segment_samples;
+  view.segment_offsets.assign(1, 0);
+  view.segment_samples.clear();
+  view.centroids_base.clear();
+  for (const auto& segment : samples) {
+    Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+    for (uint32_t index : segment) {
+      view.segment_samples.push_back(index);
+      sum += view.points_base[index].cast<double>();
+    }
+    view.segment_offsets.push_back(static_cast<uint32_t>(view.segment_samples.size()));
+    view.centroids_base.push_back((sum / std::max<size_t>(1, segment.size())).cast<float>());
+  }
+}
+
+}  // namespace
+
+Status AddBuiltinFeatures(FeatureExtractor& extractor, const PipelineConfig& config) {
+  if (Status s = extractor.Add(features_paper_descriptor(), config.paper_features_json); !s.ok()) {
+    return s;
+  }
+  if (config.use_color_features) {
+    if (Status s = extractor.Add(features_color_descriptor(), config.color_features_json); !s.ok()) {
+      return s;
+    }
+  }
+  return extractor.Add(features_context_descriptor(), config.context_features_json);
+}
+
+affmap_segmented_view SegmentedView::AbiView(const std::vector<uint32_t>& rgb) const {
+  affmap_segmented_view view{};
+  view.xyz_base = points_base.empty() ? nullptr : points_base.front().data();
+  view.normal_base = normals_base.empty() ? nullptr : normals_base.front().data();
+  view.rgb = rgb.size() == points_base.size() && !rgb.empty() ? rgb.data() : nullptr;
+  view.num_points = points_base.size();
+  view.segment_offsets = segment_offsets.data();
+  view.segment_points = segment_samples.data();
+  view.num_segments = segment_offsets.size() - 1;
+  view.sensor_origin_base = sensor_origin_base.data();
+  view.robot_profile_json = robot_profile_json.c_str();
+  return view;
+}
+
+Result<SegmentedView> SegmentView(const Cloud& cloud_sensor, const Pose& T_base_sensor,
+                                  const RobotProfile& profile, const PipelineConfig& config,
+                                  StageTimings* timings) {
+  SegmentedView view;
+  {
+    StageTimer timer(timings, "segment");
+    auto segmentation = SegmentCloud(cloud_sensor, config.segmentation);
+    if (!segmentation.ok()) return segmentation.status();
+    view.segmentation = std::move(segmentation).value();
+  }
+  StageTimer timer(timings, "to_base");
+  TransformToBase(cloud_sensor, view.segmentation, T_base_sensor, view);
+  FlattenSegments(view);
+  view.robot_profile_json = RobotProfileToJson(profile).dump();
+  return view;
+}
+
+Result<Eigen::MatrixXf> ComputeFeatures(const SegmentedView& view, const Cloud& cloud_sensor,
+                                        const FeatureExtractor& extractor, StageTimings* timings) {
+  StageTimer timer(timings, "features");
+  return extractor.Compute(view.AbiView(cloud_sensor.rgb));
+}
+
+}  // namespace affmap

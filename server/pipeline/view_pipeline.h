@@ -1,0 +1,60 @@
+// The per-view pipeline shared by the command line, the server and the tests:
+// sensor-frame cloud + sensor pose -> segments -> features (plugins) -> probabilities.
+// Nothing here knows about HTTP, SQLite or files.
+#pragma once
+
+#include <Eigen/Core>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "core/cloud.h"
+#include "core/labels.h"
+#include "core/pose.h"
+#include "core/scene.h"
+#include "pipeline/feature_extractor.h"
+#include "segmentation/segmentation.h"
+
+namespace affmap {
+
+/// Configuration of the whole per-view pipeline.
+struct PipelineConfig {
+  SegmentationConfig segmentation;
+  std::string paper_features_json = "{}";    ///< configuration of features_paper
+  std::string color_features_json = "{}";    ///< configuration of features_color
+  std::string context_features_json = "{}";  ///< configuration of features_context
+  bool use_color_features = true;
+};
+
+/// Adds the built-in feature plugins (paper, colour, context) in their fixed order.
+Status AddBuiltinFeatures(FeatureExtractor& extractor, const PipelineConfig& config);
+
+/// A segmented view in the base frame, with everything the feature plugins read.
+struct SegmentedView {
+  Segmentation segmentation;
+  std::vector<Eigen::Vector3f> points_base;   ///< every cloud point (NaN where none)
+  std::vector<Eigen::Vector3f> normals_base;  ///< every cloud point (NaN where none)
+  std::vector<uint32_t> segment_offsets;      ///< samples of segment s: [offsets[s], offsets[s+1])
+  std::vector<uint32_t> segment_samples;      ///< sample point indices grouped by segment
+  std::vector<Eigen::Vector3f> centroids_base;  ///< mean sample point per segment
+  Eigen::Vector3f sensor_origin_base = Eigen::Vector3f::Zero();
+  std::string robot_profile_json;
+
+  /// The plain-data form handed to plugins; valid while this object and `rgb` live.
+  affmap_segmented_view AbiView(const std::vector<uint32_t>& rgb) const;
+};
+
+/// Milliseconds spent per stage of one view.
+using StageTimings = std::map<std::string, double>;
+
+/// Segments a sensor-frame cloud and expresses it in the base frame.
+Result<SegmentedView> SegmentView(const Cloud& cloud_sensor, const Pose& T_base_sensor,
+                                  const RobotProfile& profile, const PipelineConfig& config,
+                                  StageTimings* timings = nullptr);
+
+/// Features of every segment (rows) by every plugin of the extractor (columns).
+Result<Eigen::MatrixXf> ComputeFeatures(const SegmentedView& view, const Cloud& cloud_sensor,
+                                        const FeatureExtractor& extractor,
+                                        StageTimings* timings = nullptr);
+
+}  // namespace affmap

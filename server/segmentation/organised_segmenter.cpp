@@ -1,0 +1,300 @@
+// Region growing on an organised cloud: neighbours are grid neighbours, normals come from a
+// depth-gated window of the grid, and segmenting runs on one cell per grid_step x grid_step
+// pixels. No PCL here: this is the fast path.
+#include <Eigen/Eigenvalues>
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numeric>
+
+#include "segmentation/segmentation.h"
+
+namespace affmap {
+namespace {
+
+constexpr int32_t kNone = -1;
+
+/// The cells of the grid: one representative pixel per step x step block.
+struct CellGrid {
+  int width = 0;
+  int height = 0;
+  int step = 1;
+  std::vector<int32_t> pixel;           ///< representative pixel index per cell, or kNone
+  std::vector<Eigen::Vector3f> xyz;     ///< its point (sensor frame)
+  std::vector<float> gate_m;            ///< neighbour distance gate at its depth
+  std::vector<Eigen::Vector3f> normal;  ///< unit normal facing the sensor; NaN when unknown
+  std::vector<float> curvature;         ///< lambda_min / trace; 1 when unknown
+
+  int index(int u, int v) const { return v * width + u; }
+  bool valid(int cell) const { return pixel[cell] != kNone; }
+};
+
+float DistanceGate(float depth_m, const SegmentationConfig& config) {
+  return static_cast<float>(config.neighbour_base_distance_m +
+                            config.neighbour_distance_per_depth2 * depth_m * depth_m);
+}
+
+CellGrid BuildCells(const Cloud& cloud, const SegmentationConfig& config) {
+  CellGrid grid;
+  grid.step = config.grid_step_px;
+  grid.width = static_cast<int>((cloud.width + grid.step - 1) / grid.step);
+  grid.height = static_cast<int>((cloud.height + grid.step - 1) / grid.step);
+  const size_t cells = static_cast<size_t>(grid.width) * grid.height;
+  grid.pixel.assign(cells, kNone);
+  grid.xyz.assign(cells, Eigen::Vector3f::Zero());
+  grid.gate_m.assign(cells, 0.f);
+  for (int v = 0; v < grid.height; ++v) {
+    for (int u = 0; u < grid.width; ++u) {
+      const int cell = grid.index(u, v);
+      for (int dv = 0; dv < grid.step && grid.pixel[cell] == kNone; ++dv) {
+        for (int du = 0; du < grid.step; ++du) {
+          const uint32_t x = u * grid.step + du, y = v * grid.step + dv;
+          if (x >= cloud.width || y >= cloud.height) continue;
+          const uint32_t p = y * cloud.width + x;
+          if (!IsFinitePoint(cloud.points[p])) continue;
+          grid.pixel[cell] = static_cast<int32_t>(p);
+          grid.xyz[cell] = cloud.points[p];
+          grid.gate_m[cell] = DistanceGate(cloud.points[p].norm(), config);
+          break;
+        }
+      }
+    }
+  }
+  return grid;
+}
+
+/// Window half-size in cells: wider at depth, where quantisation noise dominates.
+int NormalWindowRadius(float depth_m) { return 2 + (depth_m > 2.0f) + (depth_m > 3.0f); }
+
+void ComputeNormal(CellGrid& grid, int u, int v) {
+  const int cell = grid.index(u, v);
+  const Eigen::Vector3f& centre = grid.xyz[cell];
+  const int radius = NormalWindowRadius(centre.z());
+  const float gate = grid.gate_m[cell] * static_cast<float>(radius);
+  Eigen::Vector3f sum = Eigen::Vector3f::Zero();
+  Eigen::Matrix3f outer = Eigen::Matrix3f::Zero();
+  int count = 0;
+  for (int dv = -radius; dv <= radius; ++dv) {
+    const int y = v + dv;
+    if (y < 0 || y >= grid.height) continue;
+    for (int du = -radius; du <= radius; ++du) {
+      const int x = u + du;
+      if (x < 0 || x >= grid.width) continue;
+      const int other = grid.index(x, y);
+      if (!grid.valid(other)) continue;
+      const Eigen::Vector3f d = grid.xyz[other] - centre;
+      if (d.squaredNorm() > gate * gate) continue;
+      sum += d;
+      outer.noalias() += d * d.transpose();
+      ++count;
+    }
+  }
+  if (count < 5) return;
+  const Eigen::Vector3f mean = sum / static_cast<float>(count);
+  const Eigen::Matrix3f covariance = outer / static_cast<float>(count) - mean * mean.transpose();
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3f> solver;
+  solver.computeDirect(covariance);
+  const Eigen::Vector3f eigenvalues = solver.eigenvalues().cwiseMax(0.f);
+  const float trace = eigenvalues.sum();
+  if (!(trace > 0.f)) return;
+  Eigen::Vector3f normal = solver.eigenvectors().col(0);
+  if (normal.dot(centre) > 0.f) normal = -normal;  // face the sensor at the origin
+  grid.normal[cell] = normal;
+  grid.curvature[cell] = eigenvalues(0) / trace;
+}
+
+void ComputeNormals(CellGrid& grid) {
+  const float nan = std::numeric_limits<float>::quiet_NaN();
+  grid.normal.assign(grid.pixel.size(), Eigen::Vector3f::Constant(nan));
+  grid.curvature.assign(grid.pixel.size(), 1.f);
+  for (int v = 0; v < grid.height; ++v) {
+    for (int u = 0; u < grid.width; ++u) {
+      if (grid.valid(grid.index(u, v))) ComputeNormal(grid, u, v);
+    }
+  }
+}
+
+bool HasNormal(const CellGrid& grid, int cell) { return std::isfinite(grid.normal[cell].x()); }
+
+bool Close(const CellGrid& grid, int a, int b) {
+  const float gate = std::min(grid.gate_m[a], grid.gate_m[b]);
+  return (grid.xyz[a] - grid.xyz[b]).squaredNorm() < gate * gate;
+}
+
+/// Calls visit(neighbour) for the 8 grid neighbours of a cell.
+template <typename Visit>
+void ForEachNeighbour(const CellGrid& grid, int cell, Visit&& visit) {
+  const int u = cell % grid.width, v = cell / grid.width;
+  for (int dv = -1; dv <= 1; ++dv) {
+    const int y = v + dv;
+    if (y < 0 || y >= grid.height) continue;
+    for (int du = -1; du <= 1; ++du) {
+      const int x = u + du;
+      if ((du == 0 && dv == 0) || x < 0 || x >= grid.width) continue;
+      visit(grid.index(x, y));
+    }
+  }
+}
+
+/// Cells with normals, in increasing curvature (bucketed: exact order does not matter).
+std::vector<int> SeedOrder(const CellGrid& grid) {
+  constexpr int kBuckets = 1024;
+  std::vector<std::vector<int>> buckets(kBuckets);
+  for (int cell = 0; cell < static_cast<int>(grid.pixel.size()); ++cell) {
+    if (!grid.valid(cell) || !HasNormal(grid, cell)) continue;
+    const int bucket = std::min(kBuckets - 1, static_cast<int>(grid.curvature[cell] * 4 * kBuckets));
+    buckets[bucket].push_back(cell);
+  }
+  std::vector<int> order;
+  for (auto& bucket : buckets) order.insert(order.end(), bucket.begin(), bucket.end());
+  return order;
+}
+
+/// PCL-style growing: a neighbour joins when close and its normal is within the angle of the
+/// current cell's; it grows the region further only when its curvature is low.
+std::vector<int32_t> GrowRegions(const CellGrid& grid, const SegmentationConfig& config,
+                                 int32_t& num_regions) {
+  const float cos_threshold =
+      static_cast<float>(std::cos(config.smoothness_angle_deg * M_PI / 180.0));
+  const float curvature_threshold = static_cast<float>(config.curvature_threshold);
+  std::vector<int32_t> region(grid.pixel.size(), kNone);
+  std::vector<int> queue;
+  num_regions = 0;
+  for (int seed : SeedOrder(grid)) {
+    if (region[seed] != kNone) continue;
+    const int32_t id = num_regions++;
+    region[seed] = id;
+    queue.assign(1, seed);
+    while (!queue.empty()) {
+      const int current = queue.back();
+      queue.pop_back();
+      ForEachNeighbour(grid, current, [&](int other) {
+        if (region[other] != kNone || !grid.valid(other) || !HasNormal(grid, other)) return;
+        if (grid.normal[current].dot(grid.normal[other]) < cos_threshold) return;
+        if (!Close(grid, current, other)) return;
+        region[other] = id;
+        if (grid.curvature[other] < curvature_threshold) queue.push_back(other);
+      });
+    }
+  }
+  return region;
+}
+
+/// Dissolves regions below min_size and renumbers the rest densely.
+int32_t DropSmallRegions(std::vector<int32_t>& region, int32_t num_regions, int min_size) {
+  std::vector<int> size(num_regions, 0);
+  for (int32_t id : region) {
+    if (id != kNone) ++size[id];
+  }
+  std::vector<int32_t> remap(num_regions, kNone);
+  int32_t kept = 0;
+  for (int32_t id = 0; id < num_regions; ++id) {
+    if (size[id] >= min_size) remap[id] = kept++;
+  }
+  for (int32_t& id : region) {
+    if (id != kNone) id = remap[id];
+  }
+  return kept;
+}
+
+/// Groups valid unassigned cells by distance alone; groups of min_size or more become regions.
+int32_t RegroupResidual(const CellGrid& grid, std::vector<int32_t>& region, int32_t num_regions,
+                        int min_size) {
+  if (min_size <= 0) return num_regions;
+  std::vector<int> component;
+  std::vector<int> queue;
+  for (int seed = 0; seed < static_cast<int>(region.size()); ++seed) {
+    if (region[seed] != kNone || !grid.valid(seed)) continue;
+    const int32_t provisional = -2 - seed;  // marks membership of this component while growing
+    region[seed] = provisional;
+    component.assign(1, seed);
+    queue.assign(1, seed);
+    while (!queue.empty()) {
+      const int current = queue.back();
+      queue.pop_back();
+      ForEachNeighbour(grid, current, [&](int other) {
+        if (region[other] != kNone || !grid.valid(other) || !Close(grid, current, other)) return;
+        region[other] = provisional;
+        component.push_back(other);
+        queue.push_back(other);
+      });
+    }
+    const bool keep = static_cast<int>(component.size()) >= min_size;
+    const int32_t id = keep ? num_regions++ : -2;  // -2: visited, stays unassigned
+    for (int cell : component) region[cell] = id;
+  }
+  for (int32_t& id : region) {
+    if (id < kNone) id = kNone;
+  }
+  return num_regions;
+}
+
+/// Every valid pixel takes the region of the nearest of its own and the adjacent cells' points,
+/// when within the distance gate.
+void AssignPixels(const Cloud& cloud, const CellGrid& grid, const std::vector<int32_t>& region,
+                  Segmentation& out) {
+  out.point_segment.assign(cloud.size(), kNone);
+  for (uint32_t y = 0; y < cloud.height; ++y) {
+    for (uint32_t x = 0; x < cloud.width; ++x) {
+      const uint32_t p = y * cloud.width + x;
+      if (!IsFinitePoint(cloud.points[p])) continue;
+      const int u = static_cast<int>(x) / grid.step, v = static_cast<int>(y) / grid.step;
+      int32_t best = kNone;
+      float best_distance2 = std::numeric_limits<float>::max();
+      for (int dv = -1; dv <= 1; ++dv) {
+        for (int du = -1; du <= 1; ++du) {
+          const int cu = u + du, cv = v + dv;
+          if (cu < 0 || cv < 0 || cu >= grid.width || cv >= grid.height) continue;
+          const int cell = grid.index(cu, cv);
+          if (!grid.valid(cell) || region[cell] == kNone) continue;
+          const float d2 = (grid.xyz[cell] - cloud.points[p]).squaredNorm();
+          const float gate = grid.gate_m[cell];
+          if (d2 < best_distance2 && d2 < gate * gate) {
+            best_distance2 = d2;
+            best = region[cell];
+          }
+        }
+      }
+      out.point_segment[p] = best;
+    }
+  }
+}
+
+void CollectSegments(const CellGrid& grid, const std::vector<int32_t>& region, int32_t num_regions,
+                     Segmentation& out) {
+  out.segment_samples.assign(num_regions, {});
+  out.segment_point_counts.assign(num_regions, 0);
+  for (size_t cell = 0; cell < region.size(); ++cell) {
+    if (region[cell] != kNone) out.segment_samples[region[cell]].push_back(grid.pixel[cell]);
+  }
+  for (int32_t id : out.point_segment) {
+    if (id != kNone) ++out.segment_point_counts[id];
+  }
+}
+
+void ExportNormals(const Cloud& cloud, const CellGrid& grid, Segmentation& out) {
+  out.normals_sensor.assign(cloud.size(), Eigen::Vector3f::Constant(std::nanf("")));
+  for (size_t cell = 0; cell < grid.pixel.size(); ++cell) {
+    if (grid.valid(cell)) out.normals_sensor[grid.pixel[cell]] = grid.normal[cell];
+  }
+}
+
+}  // namespace
+
+Result<Segmentation> SegmentOrganised(const Cloud& cloud, const SegmentationConfig& config) {
+  if (!cloud.organised()) return Status(ErrorCode::kInvalidArgument, "cloud is not organised");
+  if (Status valid = config.Validate(); !valid.ok()) return valid;
+  CellGrid grid = BuildCells(cloud, config);
+  ComputeNormals(grid);
+  int32_t num_regions = 0;
+  std::vector<int32_t> region = GrowRegions(grid, config, num_regions);
+  num_regions = DropSmallRegions(region, num_regions, config.min_segment_points);
+  num_regions = RegroupResidual(grid, region, num_regions, config.min_residual_points);
+  Segmentation out;
+  AssignPixels(cloud, grid, region, out);
+  CollectSegments(grid, region, num_regions, out);
+  ExportNormals(cloud, grid, out);
+  return out;
+}
+
+}  // namespace affmap
