@@ -78,6 +78,34 @@ int StackOrder(const SegmentStats& a, const SegmentStats& b, float tolerance) {
   return 0;
 }
 
+/// True when a non-horizontal segment passes through the plane of a horizontal one: it stands
+/// beside that surface (a chair back at a table edge, a tall box next to a table), it is not a
+/// part of it.
+bool PassesThroughSurface(const SegmentStats& surface, const SegmentStats& other, float tolerance) {
+  if (!surface.horizontal() || other.horizontal()) return false;
+  const float plane_z = surface.centroid.z();
+  return other.min.z() < plane_z - tolerance && other.max.z() > plane_z + tolerance;
+}
+
+/// A thin vertical part (a leg, a post) whose top ends just under a horizontal surface and
+/// whose position lies within that surface's extent: the surface's top hides the leg's upper
+/// end, so the two are rarely adjacent in the data, yet they are one object.
+bool IsLegUnder(const SegmentStats& leg, const SegmentStats& surface) {
+  if (!surface.horizontal() || leg.horizontal()) return false;
+  const float l0 = std::max(leg.eigenvalues(0), 1e-9f);
+  const bool linear = (leg.eigenvalues(0) - leg.eigenvalues(1)) / l0 > 0.6f &&
+                      std::abs(leg.eigenvectors.col(0).z()) > 0.8f;
+  if (!linear || leg.width_m() > 0.12f) return false;
+  const bool just_under = leg.max.z() <= surface.max.z() && leg.max.z() >= surface.min.z() - 0.12f &&
+                          leg.min.z() < surface.min.z() - 0.1f;
+  const float margin = 0.05f;
+  const bool inside = leg.centroid.x() > surface.min.x() - margin &&
+                      leg.centroid.x() < surface.max.x() + margin &&
+                      leg.centroid.y() > surface.min.y() - margin &&
+                      leg.centroid.y() < surface.max.y() + margin;
+  return just_under && inside;
+}
+
 /// A contact where the upper segment rests on the lower one, rather than being its top.
 /// A horizontal surface over vertical ones is a top on legs or sides; anything else over a
 /// horizontal surface, or a vertical part over another, stands on it.
@@ -131,11 +159,27 @@ class HypothesisBuilder {
  private:
   bool Movable(uint32_t s) const { return out_.roles[s] == SegmentRole::kMovable; }
 
+  void JoinLegsToSurfaces(UnionFind& components) const {
+    for (uint32_t leg = 0; leg < stats_.size(); ++leg) {
+      if (!Movable(leg)) continue;
+      for (uint32_t surface = 0; surface < stats_.size(); ++surface) {
+        if (surface != leg && Movable(surface) && IsLegUnder(stats_[leg], stats_[surface])) {
+          components.Join(leg, surface);
+        }
+      }
+    }
+  }
+
   void GroupSegments() {
     UnionFind components(stats_.size());
     std::vector<std::pair<uint32_t, uint32_t>> support;  // (lower, upper)
     for (auto [a, b] : AdjacentPairs(voxels_, grid_)) {
       if (!Movable(a) || !Movable(b)) continue;
+      const float tolerance = config_.stack_tolerance_m;
+      if (PassesThroughSurface(stats_[a], stats_[b], tolerance) ||
+          PassesThroughSurface(stats_[b], stats_[a], tolerance)) {
+        continue;
+      }
       const int order = StackOrder(stats_[a], stats_[b], config_.stack_tolerance_m);
       if (order == 0) {
         components.Join(a, b);
@@ -148,6 +192,7 @@ class HypothesisBuilder {
         components.Join(a, b);
       }
     }
+    JoinLegsToSurfaces(components);
     std::unordered_map<int, int> object_of_root;
     out_.segment_object.assign(stats_.size(), -1);
     for (uint32_t s = 0; s < stats_.size(); ++s) {
@@ -199,11 +244,13 @@ class HypothesisBuilder {
     }
   }
 
-  /// True when the cell holds a segment of another object that may block object o.
-  bool Blocks(int o, const Eigen::Vector3i& cell) const {
+  /// True when the cell holds a segment of another object that may block object o (walls only
+  /// when walls_block: nothing rests on a box from a wall beside it).
+  bool Blocks(int o, const Eigen::Vector3i& cell, bool walls_block = true) const {
     if ((cell.z() + 0.5f) * config_.voxel_m < config_.ignore_below_z_m) return false;
     for (uint32_t s : grid_.At(cell)) {
       if (out_.roles[s] == SegmentRole::kFloor) continue;
+      if (!walls_block && out_.roles[s] == SegmentRole::kWall) continue;
       const int other = out_.segment_object[s];
       if (other == o || supporters_[o].count(other) || load_[o].count(other)) continue;
       return true;
@@ -239,7 +286,7 @@ class HypothesisBuilder {
     const int steps = std::max(1, static_cast<int>(std::lround(limits_.lift_clearance_m / config_.voxel_m)));
     int hits = 0;
     for (const Eigen::Vector3i& cell : object_cells_[o]) {
-      for (int k = 1; k <= steps; ++k) hits += Blocks(o, cell + Eigen::Vector3i(0, 0, k));
+      for (int k = 1; k <= steps; ++k) hits += Blocks(o, cell + Eigen::Vector3i(0, 0, k), false);
     }
     object.lift_hits = hits + static_cast<int>(load_[o].size());
   }

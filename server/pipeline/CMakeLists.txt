@@ -12,6 +12,7 @@ add_library(affmap_pipeline STATIC
   affordance_model.cpp
   feature_extractor.cpp
   labelled_rows.cpp
+  pipeline_config_json.cpp
   scene_prediction.cpp
   view_pipeline.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/embedded_model.cpp

@@ -5,6 +5,7 @@
 
 #include <Eigen/Core>
 #include <map>
+#include <nlohmann/json_fwd.hpp>
 #include <string>
 #include <vector>
 
@@ -25,6 +26,10 @@ struct PipelineConfig {
   std::string context_features_json = "{}";  ///< configuration of features_context
   bool use_color_features = true;
 };
+
+/// Reads {"segmentation": {...}, "features_paper": {...}, "features_color": {...},
+/// "features_context": {...}, "use_color_features": bool}; unknown keys are errors.
+Result<PipelineConfig> PipelineConfigFromJson(const nlohmann::json& json);
 
 /// Adds the built-in feature plugins (paper, colour, context) in their fixed order.
 Status AddBuiltinFeatures(FeatureExtractor& extractor, const PipelineConfig& config);

@@ -9,7 +9,7 @@ namespace affmap::cli {
 
 int RunEval(const Args& args) {
   const char* usage = "affmap eval --scenes DIR... [--model MODEL]";
-  auto parsed = ParsedArgs::Parse(args, {"scenes", "model"});
+  auto parsed = ParsedArgs::Parse(args, {"scenes", "model", "config"});
   if (!parsed.ok()) return UsageError("eval", parsed.status().message(), usage);
   const auto scenes = parsed->values("scenes");
   if (scenes.empty()) return UsageError("eval", "--scenes is required", usage);
@@ -17,7 +17,9 @@ int RunEval(const Args& args) {
                                            : EmbeddedDefaultModel();
   if (!model_file.ok()) return Failure("eval", model_file.status());
 
-  PipelineConfig config;
+  auto loaded_config = LoadPipelineConfig(*parsed);
+  if (!loaded_config.ok()) return Failure("eval", loaded_config.status());
+  const PipelineConfig config = *loaded_config;
   auto extractor = MakeDefaultExtractor(config);
   if (!extractor.ok()) return Failure("eval", extractor.status());
   auto model = AffordanceModel::Create(*model_file, extractor->feature_names());

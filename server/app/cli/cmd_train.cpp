@@ -1,6 +1,7 @@
 // `affmap train --scenes DIR... --out MODEL [--folds K] [--l2 L]`: Table II from k-fold
 // cross-validation grouped by scene, then a model trained on every scene.
 #include <cstdio>
+#include <fstream>
 #include <iostream>
 
 #include "app/cli/pipeline_setup.h"
@@ -11,7 +12,7 @@
 namespace affmap::cli {
 namespace {
 
-const char* kUsage = "affmap train --scenes DIR... --out MODEL [--folds K] [--l2 LAMBDA]";
+const char* kUsage = "affmap train --scenes DIR... --out MODEL [--folds K] [--l2 LAMBDA] [--rows-csv FILE]";
 
 ModelFile DescribeModel(const LabelledRows& rows, const Classifier& classifier,
                         const RobotProfile& profile) {
@@ -27,10 +28,30 @@ ModelFile DescribeModel(const LabelledRows& rows, const Classifier& classifier,
   return model;
 }
 
+/// Writes one CSV line per row: origin, truth, out-of-fold probabilities, features.
+Status WriteRowsCsv(const std::string& path, const LabelledRows& rows,
+                    const std::vector<LabelProbabilities>& out_of_fold) {
+  std::ofstream out(path);
+  out << "scene,view,segment,object";
+  for (auto name : kLabelNames) out << ",truth_" << name;
+  for (auto name : kLabelNames) out << ",p_" << name;
+  for (const auto& name : rows.feature_names) out << "," << name;
+  out << "\n";
+  for (size_t r = 0; r < rows.truth.size(); ++r) {
+    const RowOrigin& o = rows.origin[r];
+    out << rows.scene_names[o.scene] << "," << o.view << "," << o.segment << "," << o.object_id;
+    for (bool t : rows.truth[r]) out << "," << (t ? 1 : 0);
+    for (float p : out_of_fold[r]) out << "," << p;
+    for (Eigen::Index c = 0; c < rows.features.cols(); ++c) out << "," << rows.features(r, c);
+    out << "\n";
+  }
+  return out ? Status::Ok() : Status(ErrorCode::kIo, "cannot write " + path);
+}
+
 }  // namespace
 
 int RunTrain(const Args& args) {
-  auto parsed = ParsedArgs::Parse(args, {"scenes", "out", "folds", "l2"});
+  auto parsed = ParsedArgs::Parse(args, {"scenes", "out", "folds", "l2", "rows-csv", "config"});
   if (!parsed.ok()) return UsageError("train", parsed.status().message(), kUsage);
   const auto scenes = parsed->values("scenes");
   const auto out = parsed->value("out");
@@ -40,7 +61,9 @@ int RunTrain(const Args& args) {
   double l2 = 1.0;
   if (auto text = parsed->value("l2")) l2 = std::atof(text->c_str());
 
-  PipelineConfig config;
+  auto loaded_config = LoadPipelineConfig(*parsed);
+  if (!loaded_config.ok()) return Failure("train", loaded_config.status());
+  const PipelineConfig config = *loaded_config;
   auto extractor = MakeDefaultExtractor(config);
   if (!extractor.ok()) return Failure("train", extractor.status());
   auto rows = LoadLabelledRows(scenes, *extractor, config);
@@ -57,6 +80,11 @@ int RunTrain(const Args& args) {
     std::printf("Table II: %lld-fold cross-validation by scene, %zu segments\n%s\n", *folds,
                 rows->truth.size(), FormatTable2(cv->table).c_str());
     metrics = {{"cross_validation", Table2ToJson(cv->table)}, {"folds", *folds}};
+    if (auto csv = parsed->value("rows-csv")) {
+      if (Status written = WriteRowsCsv(*csv, *rows, cv->out_of_fold); !written.ok()) {
+        return Failure("train", written);
+      }
+    }
   }
   auto classifier = Classifier::Create(DefaultClassifierDescriptor());
   if (!classifier.ok()) return Failure("train", classifier.status());

@@ -9,6 +9,9 @@
 
 namespace affmap::cli {
 
+/// The pipeline configuration of --config FILE (JSON), or the defaults when absent.
+Result<PipelineConfig> LoadPipelineConfig(const ParsedArgs& args);
+
 /// The built-in feature plugins with the default pipeline configuration.
 Result<FeatureExtractor> MakeDefaultExtractor(const PipelineConfig& config);
 
