@@ -44,7 +44,13 @@ struct ScenePredictionOptions {
   PipelineConfig pipeline;
   EntropyForm entropy_form = EntropyForm::kBernoulli;
   MergeOptions merge;
-  KMeansTreeOptions tree;
+  /// Algorithm 1; a split is kept only when both children have lower entropy than their parent,
+  /// so that, as in the paper's Fig. 8a, sets whose split would not lower entropy stay whole.
+  KMeansTreeOptions tree = [] {
+    KMeansTreeOptions options;
+    options.split_rule = SplitRule::kEveryChildLower;
+    return options;
+  }();
 };
 
 /// The tree's member id of a segment: view_index * kMemberIdViewStride + segment id.
