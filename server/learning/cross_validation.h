@@ -1,0 +1,36 @@
+// k-fold cross-validation grouped by scene: all segments of a scene fall in the same fold, so a
+// model is never scored on a scene it has seen.
+#pragma once
+
+#include <Eigen/Core>
+#include <nlohmann/json.hpp>
+#include <vector>
+
+#include "core/labels.h"
+#include "core/status.h"
+#include "learning/metrics.h"
+#include "sdk/affmap_plugin.h"
+
+namespace affmap {
+
+/// The fold (0 .. num_folds-1) of every row. Groups are whole: sorted by row count descending
+/// (ties: smaller group id first), each goes to the fold with the fewest rows so far (ties:
+/// lower fold index). Deterministic. Errors when num_folds < 2 or there are fewer groups.
+Result<std::vector<int>> AssignFoldsByGroup(const std::vector<int>& group_of_row, int num_folds);
+
+/// What cross-validation returns.
+struct CrossValidationResult {
+  std::vector<LabelProbabilities> out_of_fold;  ///< per row, from the model that did not see it
+  std::vector<int> fold_of_row;                 ///< AssignFoldsByGroup's output
+  Table2 table;                                 ///< Table II over all rows' out-of-fold output
+};
+
+/// Trains one fresh classifier instance per fold (descriptor, options as its training options)
+/// on the other folds and predicts the held-out fold. features is rows x cols; targets and
+/// group_of_row (e.g. scene index) have one entry per row.
+Result<CrossValidationResult> CrossValidate(
+    const Eigen::MatrixXf& features, const std::vector<LabelTruth>& targets,
+    const std::vector<int>& group_of_row, int num_folds, const affmap_plugin_descriptor* classifier,
+    const nlohmann::json& options = nlohmann::json::object());
+
+}  // namespace affmap

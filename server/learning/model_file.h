@@ -1,0 +1,64 @@
+// The versioned model file: a trained classifier's parameters with everything needed to use it
+// safely (feature layout, label order, robot profile) and how it was trained and scored.
+#pragma once
+
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "core/scene.h"
+#include "core/status.h"
+
+namespace affmap {
+
+/// The value of "format" in every model file.
+inline constexpr std::string_view kModelFileFormat = "affmap-model";
+/// The format version this code writes and reads.
+inline constexpr int kModelFileFormatVersion = 1;
+
+/// Where a model's training data came from.
+struct ModelTrainingInfo {
+  std::vector<std::string> scenes;  ///< scene names (or folders), in training order
+  size_t segments = 0;              ///< training rows
+  std::string created_at;           ///< ISO 8601 UTC, e.g. "2024-05-01T12:00:00Z"
+};
+
+/// One model file: {"format": "affmap-model", "format_version": 1, "classifier", ...}.
+struct ModelFile {
+  std::string classifier_name;     ///< the plugin that reads parameters, e.g. "classifier_logreg"
+  std::string classifier_version;  ///< that plugin's version at training time
+  std::vector<std::string> feature_names;  ///< the feature columns, in order
+  std::vector<std::string> labels{kLabelNames.begin(), kLabelNames.end()};  ///< the six names
+  RobotProfile robot_profile;              ///< the profile the training labels were computed with
+  std::string entropy_form = "bernoulli";  ///< how consumers turn probabilities into entropy
+  ModelTrainingInfo training;
+  nlohmann::json metrics = nlohmann::json::object();     ///< Table2ToJson of the evaluation, or {}
+  nlohmann::json parameters = nlohmann::json::object();  ///< the classifier plugin's own object
+};
+
+/// The model file as JSON.
+nlohmann::json ModelFileToJson(const ModelFile& model);
+/// Reads a model file's JSON: kUnsupported for another format or version, kInvalidArgument for
+/// missing or mistyped keys, kInvalidValue for labels other than the six in their order.
+Result<ModelFile> ModelFileFromJson(const nlohmann::json& model_json);
+
+/// The model file as JSON text (indented).
+std::string ModelFileToString(const ModelFile& model);
+/// Parses JSON text into a model file.
+Result<ModelFile> ParseModelFile(std::string_view text);
+
+/// Writes the model file at path (the folder must exist).
+Status SaveModelFile(const ModelFile& model, const std::filesystem::path& path);
+/// Reads the model file at path (kNotFound when it cannot be opened).
+Result<ModelFile> LoadModelFile(const std::filesystem::path& path);
+
+/// Ok when feature_names equals the model's layout; otherwise kInvalidValue naming the first
+/// index where they differ (and both counts when the counts differ).
+Status CheckFeatureLayout(const ModelFile& model, const std::vector<std::string>& feature_names);
+
+/// The current time as ISO 8601 UTC with seconds, for ModelTrainingInfo::created_at.
+std::string CurrentUtcTimestamp();
+
+}  // namespace affmap

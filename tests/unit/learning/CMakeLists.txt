@@ -1,0 +1,8 @@
+affmap_add_test(learning_test
+  SOURCES
+    classifier_test.cpp
+    cross_validation_test.cpp
+    logreg_plugin_test.cpp
+    metrics_test.cpp
+    model_file_test.cpp
+  LIBS affmap_learning classifier_logreg)
