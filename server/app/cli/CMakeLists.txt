@@ -1,3 +1,14 @@
-add_executable(affmap main.cpp)
-target_link_libraries(affmap PRIVATE affmap_core)
+add_executable(affmap
+  main.cpp
+  arg_parser.cpp
+  pipeline_setup.cpp
+  cmd_info.cpp
+  cmd_train.cpp
+  cmd_eval.cpp
+  cmd_predict.cpp
+  cmd_demo.cpp
+  cmd_synth.cpp
+)
+target_include_directories(affmap PRIVATE ${CMAKE_SOURCE_DIR}/server)
+target_link_libraries(affmap PRIVATE affmap_pipeline affmap_grouping affmap_synth affmap_learning)
 target_compile_definitions(affmap PRIVATE AFFMAP_VERSION="${PROJECT_VERSION}")

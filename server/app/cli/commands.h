@@ -9,7 +9,7 @@ namespace affmap::cli {
 /// Arguments after the subcommand name.
 using Args = std::vector<std::string>;
 
-/// `affmap synth --out DIR --seeds A-B [--views N]`: generate labelled office scenes.
+/// `affmap synth --out DIR --seeds A-B [--views N] [--profile FILE]`: labelled office scenes.
 int RunSynth(const Args& args);
 /// `affmap info FILE`: what a cloud file holds, or why it is refused.
 int RunInfo(const Args& args);

@@ -1,0 +1,172 @@
+// Known answers for each labelling rule on hand-built scenes (default PR2 profile).
+#include "synth/labelling.h"
+
+#include <gtest/gtest.h>
+
+#include "test_scenes.h"
+
+namespace affmap::synth {
+namespace {
+
+using testing::BoxOnZ;
+using testing::CylinderOnZ;
+using testing::Floor;
+using testing::LabelsOf;
+using testing::Object;
+using testing::SceneOf;
+using testing::Table;
+
+/// A mug (body plus handle) standing at (x, y) on a surface at height z.
+SceneObject Mug(uint32_t id, double x, double y, double z) {
+  return Object(
+      id, "mug",
+      {CylinderOnZ(x, y, z, 0.04, 0.1), BoxOnZ(x + 0.05, y, z + 0.02, 0.03, 0.012, 0.06)});
+}
+
+/// A chair facing +x whose backrest (top at 0.9 m) has its front face at backrest_front_x.
+SceneObject ChairFacingPlusX(uint32_t id, double backrest_front_x) {
+  const double seat_x = backrest_front_x - 0.03 + 0.22;
+  std::vector<Part> parts = {BoxOnZ(seat_x, 0, 0.41, 0.44, 0.44, 0.04)};
+  for (double sx : {-1.0, 1.0}) {
+    for (double sy : {-1.0, 1.0}) {
+      parts.push_back(CylinderOnZ(seat_x + sx * 0.2, sy * 0.2, 0, 0.015, 0.41));
+    }
+  }
+  parts.push_back(BoxOnZ(backrest_front_x - 0.015, 0, 0.45, 0.03, 0.44, 0.45));
+  return Object(id, "chair", parts);
+}
+
+TEST(LabellingTest, BoxInFrontOfWallIsNotPushableTowardIt) {
+  Scene scene = SceneOf({Floor(), Object(2, "wall", {BoxOnZ(2.3, 0, 0, 0.1, 6, 2.5)}),
+                         Object(3, "box", {BoxOnZ(2.0, 0, 0, 0.4, 0.4, 0.4)})});  // 0.05 m gap
+  ComputeLabels(scene);
+  const LabelTruth box = LabelsOf(scene, 3);
+  EXPECT_FALSE(box[kPushableForward]);
+  EXPECT_TRUE(box[kPushableBackward]);
+  EXPECT_TRUE(box[kPushableLeft]);
+  EXPECT_TRUE(box[kPushableRight]);
+  EXPECT_TRUE(box[kLiftable]);
+  EXPECT_FALSE(box[kGraspable]) << "a 0.4 m box has no thin part";
+}
+
+TEST(LabellingTest, GapWiderThanClearanceDoesNotBlock) {
+  Scene scene = SceneOf({Floor(), Object(2, "wall", {BoxOnZ(2.4, 0, 0, 0.1, 6, 2.5)}),
+                         Object(3, "box", {BoxOnZ(2.0, 0, 0, 0.4, 0.4, 0.4)})});  // 0.15 m gap
+  ComputeLabels(scene);
+  EXPECT_TRUE(LabelsOf(scene, 3)[kPushableForward]);
+}
+
+TEST(LabellingTest, MugOnTableIsPushableEverywhere) {
+  Scene scene = SceneOf({Floor(), Table(2, 1.5, 0, 1.2, 0.7), Mug(3, 1.5, 0, 0.74)});
+  ComputeLabels(scene);
+  const LabelTruth mug = LabelsOf(scene, 3);
+  for (int label : {kPushableForward, kPushableBackward, kPushableLeft, kPushableRight, kLiftable,
+                    kGraspable}) {
+    EXPECT_TRUE(mug[label]) << kLabelNames[label];
+  }
+  const LabelTruth table = LabelsOf(scene, 2);
+  EXPECT_TRUE(table[kPushableForward]) << "the mug is the table's load";
+  EXPECT_FALSE(table[kLiftable]);
+  EXPECT_TRUE(table[kGraspable]) << "0.05 m legs";
+}
+
+TEST(LabellingTest, TableWithBoxOnItIsNotLiftable) {
+  Scene bare = SceneOf({Floor(), Table(2, 1.5, 0, 0.55, 0.55, 0.7)});
+  ComputeLabels(bare);
+  EXPECT_TRUE(LabelsOf(bare, 2)[kLiftable]) << "small enough when nothing rests on it";
+
+  Scene loaded = SceneOf({Floor(), Table(2, 1.5, 0, 0.55, 0.55, 0.7),
+                          Object(3, "box", {BoxOnZ(1.5, 0, 0.7, 0.2, 0.2, 0.2)})});
+  ComputeLabels(loaded);
+  EXPECT_FALSE(LabelsOf(loaded, 2)[kLiftable]);
+  EXPECT_TRUE(LabelsOf(loaded, 3)[kLiftable]);
+}
+
+TEST(LabellingTest, BoxUnderTableTopIsNotLiftable) {
+  // Table top bottom at 0.70; a 0.65 m box leaves a 5 cm gap.
+  Scene scene = SceneOf(
+      {Floor(), Table(2, 1.5, 0, 1.2, 0.7), Object(3, "box", {BoxOnZ(1.5, 0, 0, 0.4, 0.4, 0.65)})});
+  ComputeLabels(scene);
+  EXPECT_FALSE(LabelsOf(scene, 3)[kLiftable]);
+  EXPECT_TRUE(LabelsOf(scene, 3)[kPushableForward]) << "legs are 0.35 m away";
+
+  Scene roomy = SceneOf({Floor(), Table(2, 1.5, 0, 1.2, 0.7),
+                         Object(3, "box", {BoxOnZ(1.5, 0, 0, 0.4, 0.4, 0.55)})});  // 0.15 m gap
+  ComputeLabels(roomy);
+  EXPECT_TRUE(LabelsOf(roomy, 3)[kLiftable]);
+}
+
+TEST(LabellingTest, LiftLimitsOnFootprintAndHeight) {
+  Scene scene = SceneOf({Floor(), Object(2, "box", {BoxOnZ(1.5, 0, 0, 0.61, 0.3, 0.3)}),
+                         Object(3, "box", {BoxOnZ(1.5, 1, 0, 0.3, 0.3, 0.81)}),
+                         Object(4, "box", {BoxOnZ(1.5, -1, 0, 0.6, 0.6, 0.8)})});
+  ComputeLabels(scene);
+  EXPECT_FALSE(LabelsOf(scene, 2)[kLiftable]) << "footprint over 0.6 m";
+  EXPECT_FALSE(LabelsOf(scene, 3)[kLiftable]) << "taller than 0.8 m";
+  EXPECT_TRUE(LabelsOf(scene, 4)[kLiftable]) << "limits are inclusive";
+}
+
+TEST(LabellingTest, ThinPartIsGraspableWithinReach) {
+  Scene scene = SceneOf({Floor(), Table(2, 1.5, 0, 1.2, 0.7),
+                         Object(3, "book", {BoxOnZ(1.5, 0, 0.74, 0.2, 0.15, 0.03)}),
+                         Object(4, "book", {BoxOnZ(2.5, 1, 0, 0.2, 0.15, 0.03)}),
+                         Object(5, "box", {BoxOnZ(2.5, -1, 0, 0.3, 0.3, 0.3)})});
+  ComputeLabels(scene);
+  EXPECT_TRUE(LabelsOf(scene, 3)[kGraspable]);
+  EXPECT_FALSE(LabelsOf(scene, 4)[kGraspable]) << "top below reach_min_z";
+  EXPECT_FALSE(LabelsOf(scene, 5)[kGraspable]);
+}
+
+TEST(LabellingTest, ObjectBelowReachBandIsNotPushable) {
+  Scene scene = SceneOf({Floor(), Object(2, "box", {BoxOnZ(2, 0, 0, 0.3, 0.3, 0.05)})});
+  ComputeLabels(scene);
+  for (int label : {kPushableForward, kPushableBackward, kPushableLeft, kPushableRight}) {
+    EXPECT_FALSE(LabelsOf(scene, 2)[label]) << kLabelNames[label];
+  }
+}
+
+TEST(LabellingTest, StackMovesWithItsLoadAndSupporters) {
+  Scene scene = SceneOf({Floor(), Object(2, "box", {BoxOnZ(2, 0, 0, 0.4, 0.4, 0.3)}),
+                         Object(3, "box", {BoxOnZ(2, 0, 0.3, 0.3, 0.3, 0.2)}),
+                         Object(4, "box", {BoxOnZ(2.25, 0.5, 0, 0.1, 0.3, 0.6)})});
+  ComputeLabels(scene);
+  const SupportGraph graph = ComputeSupportGraph(scene.objects, 0.02);
+  EXPECT_EQ(SupportersOf(graph, 2), (std::vector<int>{0, 1}));
+  EXPECT_EQ(LoadOf(graph, 1), (std::vector<int>{2}));
+  EXPECT_TRUE(LabelsOf(scene, 2)[kPushableForward]) << "the top box is its load";
+  EXPECT_FALSE(LabelsOf(scene, 2)[kLiftable]) << "something rests on it";
+  EXPECT_TRUE(LabelsOf(scene, 3)[kLiftable]);
+  EXPECT_TRUE(LabelsOf(scene, 3)[kPushableBackward]) << "its supporter is ignored";
+}
+
+TEST(LabellingTest, RestingNeedsFootprintOverlap) {
+  const SceneObject table = Table(2, 1.5, 0, 1.0, 0.6);
+  const SceneObject beside = Object(3, "box", {BoxOnZ(2.3, 0, 0.74, 0.2, 0.2, 0.2)});
+  const SceneObject on = Object(4, "box", {BoxOnZ(1.9, 0, 0.75, 0.2, 0.2, 0.2)});  // 1 cm up
+  EXPECT_FALSE(RestsOn(beside, table, 0.02));
+  EXPECT_TRUE(RestsOn(on, table, 0.02));
+  EXPECT_FALSE(RestsOn(on, table, 0.005));
+  EXPECT_TRUE(RestsOn(Object(5, "box", {BoxOnZ(5, 5, 0.015, 0.2, 0.2, 0.2)}), Floor(), 0.02));
+}
+
+TEST(LabellingTest, ChairTuckedCloseToTableIsNotPushableTowardIt) {
+  // The table top's near edge is at x = 1.2, its underside at z = 0.70.
+  for (double gap : {0.05, 0.15}) {
+    Scene scene = SceneOf({Floor(), Table(2, 1.8, 0, 1.2, 0.7), ChairFacingPlusX(3, 1.2 - gap)});
+    ComputeLabels(scene);
+    EXPECT_EQ(LabelsOf(scene, 3)[kPushableForward], gap > 0.1) << "backrest gap " << gap;
+    EXPECT_TRUE(LabelsOf(scene, 3)[kPushableBackward]);
+    EXPECT_FALSE(LabelsOf(scene, 3)[kLiftable]) << "0.9 m tall, seat under the table top";
+  }
+}
+
+TEST(LabellingTest, StaticObjectsGetNoLabels) {
+  Scene scene = SceneOf({Floor(), Object(2, "wall", {BoxOnZ(3, 0, 0, 0.04, 6, 0.07)})});
+  ComputeLabels(scene);
+  for (const SceneObject& object : scene.objects) {
+    for (bool label : object.labels) EXPECT_FALSE(label) << object.object_class;
+  }
+}
+
+}  // namespace
+}  // namespace affmap::synth
