@@ -1,0 +1,142 @@
+#include "cloud_io/pcd_reader.h"
+
+#include <new>
+#include <string>
+#include <vector>
+
+#include "cloud_io/decode_common.h"
+#include "cloud_io/pcd_header.h"
+#include "cloud_io/pcd_point_data.h"
+#include "cloud_io/pcd_roles.h"
+
+namespace affmap {
+namespace {
+
+using namespace cloud_io_internal;
+
+/// Calls store(i, bytes of point i) for one field of every point.
+template <typename Store>
+void ForEachValue(const PointData& data, size_t field, size_t points, Store store) {
+  const FieldColumn& column = data.columns[field];
+  for (size_t i = 0; i < points; ++i) store(i, data.bytes.data() + column.base + i * column.stride);
+}
+
+void FillChannel(const PcdField& field, FieldRole role, size_t f, const PointData& data,
+                 Cloud& cloud, size_t& negative_labels) {
+  const size_t n = cloud.points.size();
+  auto as_float = [&field](const uint8_t* p) {
+    return static_cast<float>(LoadScalar(p, field.scalar, false));
+  };
+  switch (role) {
+    case FieldRole::kX:
+    case FieldRole::kY:
+    case FieldRole::kZ: {
+      const int axis = static_cast<int>(role) - static_cast<int>(FieldRole::kX);
+      ForEachValue(data, f, n,
+                   [&](size_t i, const uint8_t* p) { cloud.points[i][axis] = as_float(p); });
+      break;
+    }
+    case FieldRole::kRgb:
+    case FieldRole::kRgba:
+      cloud.rgb.resize(n);
+      ForEachValue(data, f, n, [&](size_t i, const uint8_t* p) {
+        cloud.rgb[i] = LoadBits32(p, false) & 0xffffffu;
+      });
+      break;
+    case FieldRole::kLabel:
+      cloud.label.resize(n);
+      ForEachValue(data, f, n, [&](size_t i, const uint8_t* p) {
+        const double value = LoadScalar(p, field.scalar, false);
+        negative_labels += value < 0 ? 1 : 0;
+        cloud.label[i] = value < 0 ? 0u : static_cast<uint32_t>(value);
+      });
+      break;
+    case FieldRole::kNormalX:
+    case FieldRole::kNormalY:
+    case FieldRole::kNormalZ: {
+      const int axis = static_cast<int>(role) - static_cast<int>(FieldRole::kNormalX);
+      cloud.normals.resize(n);
+      ForEachValue(data, f, n,
+                   [&](size_t i, const uint8_t* p) { cloud.normals[i][axis] = as_float(p); });
+      break;
+    }
+    case FieldRole::kSkipped:
+      break;
+  }
+}
+
+void SetShape(const PcdHeader& header, Cloud& cloud, std::vector<std::string>& warnings) {
+  if (header.width > 1 && header.height > 1) {
+    cloud.width = header.width;
+    cloud.height = header.height;
+    return;
+  }
+  if (header.height > 1) {
+    warnings.push_back("WIDTH 1 x HEIGHT " + std::to_string(header.height) +
+                       " is a column: read as an unorganised cloud");
+  }
+  cloud.width = static_cast<uint32_t>(header.points);
+  cloud.height = 1;
+}
+
+Cloud BuildCloud(const PcdHeader& header, const PointData& data,
+                 const std::vector<FieldRole>& roles, std::vector<std::string>& warnings) {
+  Cloud cloud;
+  cloud.points.resize(header.points);
+  size_t negative_labels = 0;
+  for (size_t f = 0; f < header.fields.size(); ++f) {
+    FillChannel(header.fields[f], roles[f], f, data, cloud, negative_labels);
+  }
+  if (negative_labels > 0) {
+    warnings.push_back(std::to_string(negative_labels) + " negative labels read as 0 (none)");
+  }
+  SetShape(header, cloud, warnings);
+  return cloud;
+}
+
+CloudInfo InfoOfHeader(const PcdHeader& header, const std::vector<FieldRole>& roles) {
+  CloudInfo info;
+  info.format = CloudFormat::kPcd;
+  info.version = header.version;
+  info.encoding = header.data_kind_name;
+  info.viewpoint = header.viewpoint;
+  for (size_t f = 0; f < header.fields.size(); ++f) {
+    const PcdField& field = header.fields[f];
+    info.fields.push_back({field.name, std::string(1, field.type_letter), field.size_bytes,
+                           field.count, roles[f] != FieldRole::kSkipped});
+  }
+  return info;
+}
+
+Result<DecodedCloud> DecodePcdUnguarded(std::span<const uint8_t> bytes,
+                                        const DecodeLimits& limits) {
+  if (bytes.empty()) return Malformed("empty input");
+  Result<PcdHeader> header = ParsePcdHeader(bytes, limits);
+  if (!header.ok()) return header.status();
+  std::vector<std::string> warnings = header->warnings;
+  Result<std::vector<FieldRole>> roles = AssignPcdFieldRoles(*header, warnings);
+  if (!roles.ok()) return roles.status();
+  Result<PointData> data = ReadPcdPointData(bytes, *header, *roles, limits, warnings);
+  if (!data.ok()) return data.status();
+  DecodedCloud decoded;
+  decoded.cloud = BuildCloud(*header, *data, *roles, warnings);
+  decoded.info = InfoOfHeader(*header, *roles);
+  decoded.info.warnings = std::move(warnings);
+  return FinishDecodedCloud(std::move(decoded));
+}
+
+}  // namespace
+
+bool LooksLikePcd(std::span<const uint8_t> bytes) { return LooksLikePcdHeader(bytes); }
+
+Result<DecodedCloud> DecodePcd(std::span<const uint8_t> bytes, const DecodeLimits& limits) {
+  try {
+    return DecodePcdUnguarded(bytes, limits);
+  } catch (const std::bad_alloc&) {
+    return TooLarge("out of memory decoding the PCD data");
+  } catch (const std::exception& error) {
+    return Status(ErrorCode::kInternal, std::string("PCD decoding failed: ") + error.what());
+  }
+}
+
+}  // namespace affmap
