@@ -1,5 +1,6 @@
 // Malformed and over-limit PCD inputs, built from bytes: each is refused with a message naming
 // the problem.
+#include <cmath>
 #include <gtest/gtest.h>
 
 #include <limits>
