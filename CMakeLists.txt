@@ -27,6 +27,7 @@ endif()
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3 REQUIRED)
+find_package(Threads REQUIRED)
 find_package(PCL 1.12 REQUIRED COMPONENTS common kdtree search features segmentation)
 
 # Paths the command line and tests fall back on when none is given.

@@ -7,6 +7,8 @@ affmap_add_plugin(classifier_logreg
     logreg_options.cpp
     matrix_checks.cpp
     standardizer.cpp
-  LIBS Eigen3::Eigen nlohmann_json::nlohmann_json)
+  LIBS Eigen3::Eigen nlohmann_json::nlohmann_json
+  KIND classifier VERSION 1.0.0
+  DESCRIPTION "Per-label L2-regularised logistic regression")
 # Direct linkers include "classifier_logreg/classifier_logreg.h" for the descriptor function.
 target_include_directories(classifier_logreg PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)

@@ -17,6 +17,8 @@ enum class ErrorCode {
   kNotFound,          ///< missing file or resource (HTTP 404)
   kConflict,          ///< state does not allow it (HTTP 409)
   kIo,                ///< the file system failed
+  kNoSpace,           ///< the disk is full (HTTP 507)
+  kUnavailable,       ///< busy or shutting down; try again later (HTTP 503)
   kInternal,          ///< a bug
 };
 

@@ -8,9 +8,11 @@ namespace affmap {
 extern const std::string_view kEmbeddedDefaultModelJson;
 
 Result<AffordanceModel> AffordanceModel::Create(ModelFile model,
-                                                const std::vector<std::string>& feature_names) {
+                                                const std::vector<std::string>& feature_names,
+                                                const affmap_plugin_descriptor* classifier_plugin) {
   if (Status layout = CheckFeatureLayout(model, feature_names); !layout.ok()) return layout;
-  const affmap_plugin_descriptor* descriptor = DefaultClassifierDescriptor();
+  const affmap_plugin_descriptor* descriptor =
+      classifier_plugin != nullptr ? classifier_plugin : DefaultClassifierDescriptor();
   if (model.classifier_name != descriptor->name) {
     return Status(ErrorCode::kUnsupported, "model needs classifier " + model.classifier_name +
                                                ", this build has " + descriptor->name);

@@ -30,7 +30,8 @@ Result<ViewPrediction> PredictView(const Cloud& cloud, const Pose& T_base_sensor
                                    const RobotProfile& profile, const FeatureExtractor& extractor,
                                    const AffordanceModel& model,
                                    const ScenePredictionOptions& options,
-                                   SegmentedView* segmented_out) {
+                                   SegmentedView* segmented_out,
+                                   Eigen::MatrixXf* features_out) {
   ViewPrediction out;
   out.width = cloud.width;
   out.height = cloud.height;
@@ -55,6 +56,7 @@ Result<ViewPrediction> PredictView(const Cloud& cloud, const Pose& T_base_sensor
   }
   out.point_segment = segmentation.point_segment;
   if (segmented_out != nullptr) *segmented_out = std::move(segmented).value();
+  if (features_out != nullptr) *features_out = std::move(features).value();
   return out;
 }
 

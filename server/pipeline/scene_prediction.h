@@ -56,12 +56,14 @@ struct ScenePredictionOptions {
 /// The tree's member id of a segment: view_index * kMemberIdViewStride + segment id.
 inline constexpr int64_t kMemberIdViewStride = 1'000'000;
 
-/// Runs the pipeline on one sensor-frame cloud and scores every segment.
+/// Runs the pipeline on one sensor-frame cloud and scores every segment. The segmented view and
+/// the feature rows are handed back when asked for.
 Result<ViewPrediction> PredictView(const Cloud& cloud_sensor, const Pose& T_base_sensor,
                                    const RobotProfile& profile, const FeatureExtractor& extractor,
                                    const AffordanceModel& model,
                                    const ScenePredictionOptions& options,
-                                   SegmentedView* segmented_out = nullptr);
+                                   SegmentedView* segmented_out = nullptr,
+                                   Eigen::MatrixXf* features_out = nullptr);
 
 /// Predicts every view of a scene folder, merges objects across views and builds the tree.
 Result<ScenePrediction> PredictScene(const Scene& scene, const FeatureExtractor& extractor,

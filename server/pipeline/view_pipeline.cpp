@@ -56,16 +56,31 @@ void FlattenSegments(SegmentedView& view) {
 
 }  // namespace
 
-Status AddBuiltinFeatures(FeatureExtractor& extractor, const PipelineConfig& config) {
-  if (Status s = extractor.Add(features_paper_descriptor(), config.paper_features_json); !s.ok()) {
-    return s;
-  }
-  if (config.use_color_features) {
-    if (Status s = extractor.Add(features_color_descriptor(), config.color_features_json); !s.ok()) {
-      return s;
+const affmap_plugin_descriptor* BuiltinFeatureDescriptor(const std::string& name) {
+  if (name == "features_paper") return features_paper_descriptor();
+  if (name == "features_color") return features_color_descriptor();
+  if (name == "features_context") return features_context_descriptor();
+  return nullptr;
+}
+
+Status AddPipelineFeatures(FeatureExtractor& extractor, const PipelineConfig& config,
+                           const FeaturePluginLookup& lookup) {
+  std::vector<std::pair<std::string, std::string>> plugins = {
+      {"features_paper", config.paper_features_json}};
+  if (config.use_color_features) plugins.emplace_back("features_color", config.color_features_json);
+  plugins.emplace_back("features_context", config.context_features_json);
+  for (const auto& [name, plugin_config] : plugins) {
+    const affmap_plugin_descriptor* descriptor = lookup(name);
+    if (descriptor == nullptr) {
+      return Status(ErrorCode::kNotFound, "feature plugin " + name + " is not available");
     }
+    if (Status added = extractor.Add(descriptor, plugin_config); !added.ok()) return added;
   }
-  return extractor.Add(features_context_descriptor(), config.context_features_json);
+  return Status::Ok();
+}
+
+Status AddBuiltinFeatures(FeatureExtractor& extractor, const PipelineConfig& config) {
+  return AddPipelineFeatures(extractor, config, BuiltinFeatureDescriptor);
 }
 
 affmap_segmented_view SegmentedView::AbiView(const std::vector<uint32_t>& rgb) const {

@@ -3,6 +3,8 @@
 // Nothing here knows about HTTP, SQLite or files.
 #pragma once
 
+#include <functional>
+
 #include <Eigen/Core>
 #include <map>
 #include <nlohmann/json_fwd.hpp>
@@ -31,7 +33,19 @@ struct PipelineConfig {
 /// "features_context": {...}, "use_color_features": bool}; unknown keys are errors.
 Result<PipelineConfig> PipelineConfigFromJson(const nlohmann::json& json);
 
-/// Adds the built-in feature plugins (paper, colour, context) in their fixed order.
+/// Finds a feature plugin's descriptor by name (nullptr when there is none).
+using FeaturePluginLookup = std::function<const affmap_plugin_descriptor*(const std::string&)>;
+
+/// The statically linked copy of a built-in feature plugin (features_paper, features_color,
+/// features_context), or nullptr.
+const affmap_plugin_descriptor* BuiltinFeatureDescriptor(const std::string& name);
+
+/// Adds the pipeline's feature plugins (paper, colour when enabled, context) in their fixed
+/// order, each found by lookup; kNotFound naming a plugin lookup does not have.
+Status AddPipelineFeatures(FeatureExtractor& extractor, const PipelineConfig& config,
+                           const FeaturePluginLookup& lookup);
+
+/// AddPipelineFeatures with the statically linked built-in plugins.
 Status AddBuiltinFeatures(FeatureExtractor& extractor, const PipelineConfig& config);
 
 /// A segmented view in the base frame, with everything the feature plugins read.

@@ -1,0 +1,119 @@
+// Models and training jobs.
+#include <charconv>
+
+// Eigen (through the service) must come before httplib.h, whose <resolv.h> defines _res.
+#include "api/api_server.h"
+#include "api/json_views.h"
+#include "api/query_params.h"
+#include "api/route_helpers.h"
+#include "learning/model_file.h"
+
+namespace affmap::api {
+namespace {
+
+/// "first-last" or "n" as a seed range.
+Result<std::pair<uint64_t, uint64_t>> SeedRange(const std::string& text) {
+  const size_t dash = text.find('-');
+  const std::string first = text.substr(0, dash);
+  const std::string last = dash == std::string::npos ? first : text.substr(dash + 1);
+  uint64_t a = 0, b = 0;
+  auto [pa, ea] = std::from_chars(first.data(), first.data() + first.size(), a);
+  auto [pb, eb] = std::from_chars(last.data(), last.data() + last.size(), b);
+  if (first.empty() || last.empty() || ea != std::errc() || eb != std::errc() ||
+      pa != first.data() + first.size() || pb != last.data() + last.size() || a < 1 || b < a ||
+      b - a >= 200) {
+    return Status(ErrorCode::kInvalidValue,
+                  "synthetic_seeds must be 'first-last' with 1 <= first <= last, at most 200 seeds");
+  }
+  return std::make_pair(a, b);
+}
+
+Result<TrainRequest> TrainRequestOf(const nlohmann::json& body) {
+  TrainRequest request;
+  request.name = body.value("name", std::string());
+  if (body.contains("maps")) {
+    request.use_labelled = true;
+    request.maps = body["maps"].get<std::vector<std::string>>();
+  }
+  if (body.contains("synthetic_seeds")) {
+    auto seeds = SeedRange(body["synthetic_seeds"].get<std::string>());
+    if (!seeds.ok()) return seeds.status();
+    request.synthetic_seeds = *seeds;
+  }
+  if (!request.use_labelled && !request.synthetic_seeds) {
+    return Status(ErrorCode::kInvalidValue, "give 'maps' (labelled segments), 'synthetic_seeds' or both");
+  }
+  request.folds = body.value("folds", 4);
+  request.l2 = body.value("l2", 1.0);
+  request.activate = body.value("activate", false);
+  return request;
+}
+
+nlohmann::json FullModelJson(const store::ModelRecord& record, int64_t active_id) {
+  nlohmann::json json = ModelJson(record, record.id == active_id);
+  if (auto file = ParseModelFile(record.model_json); file.ok()) {
+    json["feature_names"] = file->feature_names;
+  }
+  return json;
+}
+
+}  // namespace
+
+void ApiServer::RegisterModelRoutes() {
+  Route("POST", "/v1/models", "models", Role::kAdmin, [this](const auto& req, auto& res) {
+    if (Failed(res, CheckParams(req, {}))) return;
+    auto body = ReadJsonBody(req, "model_post.schema.json");
+    if (Failed(res, body.status())) return;
+    auto request = TrainRequestOf(*body);
+    if (Failed(res, request.status())) return;
+    auto job_id = service_.StartTraining(*request);
+    if (Failed(res, job_id.status())) return;
+    auto job = service_.GetJob(*job_id);
+    if (Failed(res, job.status())) return;
+    res.set_header("Location", "/v1/jobs/" + std::to_string(*job_id));
+    WriteJson(res, 202, nlohmann::json{{"job", JobJson(*job)}}.dump());
+  });
+  Route("GET", "/v1/models", "models", Role::kRead, [this](const auto& req, auto& res) {
+    if (Failed(res, CheckParams(req, {}))) return;
+    auto models = service_.ListModels();
+    if (Failed(res, models.status())) return;
+    const int64_t active = service_.ActiveModelId();
+    nlohmann::json items = nlohmann::json::array();
+    for (const auto& listed : *models) {
+      auto full = service_.GetModel(listed.id);
+      items.push_back(ModelJson(full.ok() ? *full : listed, listed.id == active));
+    }
+    WriteJson(res, 200, nlohmann::json{{"models", items}, {"active", active}}.dump());
+  });
+  Route("GET", "/v1/models/([^/]+)", "model", Role::kRead, [this](const auto& req, auto& res) {
+    if (Failed(res, CheckParams(req, {}))) return;
+    auto id = PathId(req.matches[1], "model");
+    if (Failed(res, id.status())) return;
+    auto model = service_.GetModel(*id);
+    if (Failed(res, model.status())) return;
+    WriteJson(res, 200, FullModelJson(*model, service_.ActiveModelId()).dump());
+  });
+  Route("POST", "/v1/models/([^/]+)/activate", "model_activate", Role::kAdmin,
+        [this](const auto& req, auto& res) {
+          if (Failed(res, CheckParams(req, {}))) return;
+          auto id = PathId(req.matches[1], "model");
+          if (Failed(res, id.status())) return;
+          auto rescored = service_.ActivateModel(*id);
+          if (Failed(res, rescored.status())) return;
+          auto model = service_.GetModel(*id);
+          if (Failed(res, model.status())) return;
+          WriteJson(res, 200,
+                    nlohmann::json{{"model", ModelJson(*model, true)}, {"rescored_segments", *rescored}}
+                        .dump());
+        });
+  Route("GET", "/v1/jobs/([^/]+)", "job", Role::kAdmin, [this](const auto& req, auto& res) {
+    if (Failed(res, CheckParams(req, {}))) return;
+    auto id = PathId(req.matches[1], "job");
+    if (Failed(res, id.status())) return;
+    auto job = service_.GetJob(*id);
+    if (Failed(res, job.status())) return;
+    WriteJson(res, 200, JobJson(*job).dump());
+  });
+}
+
+}  // namespace affmap::api

@@ -1,0 +1,175 @@
+// The server's core, below HTTP: uploads through the pipeline into the store and the maps,
+// queries from the read models, labels, training jobs and models. The API layer is a thin
+// translation of HTTP to these calls; tests drive it directly too.
+#pragma once
+
+#include <atomic>
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "service/map_state.h"
+#include "service/pipeline_runtime.h"
+#include "service/service_config.h"
+#include "service/worker_pool.h"
+#include "store/store.h"
+
+namespace affmap {
+
+/// One scan upload: the cloud file's bytes and the meta JSON of the API.
+struct UploadRequest {
+  std::string map;
+  std::string cloud_bytes;
+  nlohmann::json meta = nlohmann::json::object();
+};
+
+/// What a stored upload reports.
+struct UploadResult {
+  int64_t id = 0;
+  std::string map;
+  uint32_t num_points = 0;
+  uint32_t num_segments = 0;
+  StageTimings timings_ms;
+};
+
+/// A map with its counts.
+struct MapInfo {
+  store::MapRecord record;
+  int64_t num_scans = 0;
+  size_t num_segments = 0;
+  size_t num_objects = 0;
+};
+
+/// A segment with its features by name.
+struct SegmentDetail {
+  SegmentSummary summary;
+  std::vector<std::pair<std::string, float>> features;
+};
+
+/// What a training job learns from.
+struct TrainRequest {
+  std::string name;
+  std::vector<std::string> maps;  ///< labelled segments of these maps
+  bool use_labelled = false;      ///< true when "maps" was given
+  std::optional<std::pair<uint64_t, uint64_t>> synthetic_seeds;  ///< generated scenes
+  int folds = 4;
+  double l2 = 1.0;
+  bool activate = false;
+};
+
+/// The service.
+class AffmapService {
+ public:
+  /// Opens the store in config.data_dir, loads plugins and the model, rebuilds the maps.
+  static Result<std::unique_ptr<AffmapService>> Open(const ServiceConfig& config);
+  /// Drains uploads and jobs, saves the octrees.
+  ~AffmapService();
+
+  /// Runs an upload on the worker pool and waits for it to be stored. kUnavailable when the
+  /// queue is full or the service is draining.
+  Result<UploadResult> Upload(UploadRequest request);
+
+  Result<MapInfo> PutMap(const std::string& name, std::optional<double> resolution_m,
+                         std::optional<double> max_range_m, bool* created);
+  Result<MapInfo> GetMap(const std::string& name) const;
+  std::vector<MapInfo> ListMaps() const;
+
+  Result<std::vector<store::ScanRecord>> ListScans(const std::string& map, int limit, int offset,
+                                                   int64_t* total) const;
+  Result<store::ScanRecord> GetScan(const std::string& map, int64_t id) const;
+  /// The segment id of every uploaded point (-1 none), and the scan's width and height.
+  Result<store::ScanRecord> Segmentation(const std::string& map, int64_t id) const;
+  /// The viewer's binary cloud (see docs/server-api.md), at most max_points (0: all).
+  Result<std::string> CloudBinary(const std::string& map, int64_t id, size_t max_points) const;
+  Status DeleteScan(const std::string& map, int64_t id);
+
+  Result<std::vector<SegmentSummary>> Segments(const std::string& map,
+                                               const SegmentFilter& filter, int64_t* total) const;
+  Result<SegmentDetail> Segment(const std::string& map, int64_t id) const;
+  /// Labels a segment, or its whole object; returns the ids labelled.
+  Result<std::vector<int64_t>> PutLabels(const std::string& map, int64_t segment_id,
+                                         const store::LabelRecord& labels, bool whole_object);
+
+  Result<std::vector<CandidateAnswer>> Candidates(const std::string& map,
+                                                  const CandidateQuery& query) const;
+  Result<std::vector<ObjectSummary>> Objects(const std::string& map, int limit, int offset,
+                                             int64_t* total) const;
+  Result<ObjectSummary> Object(const std::string& map, int64_t id) const;
+  /// The Algorithm 1 tree over the map's segments (the API's JSON).
+  Result<nlohmann::json> Tree(const std::string& map) const;
+
+  Result<std::string> OctomapBinary(const std::string& map) const;
+  Result<OccupancyAnswer> Occupancy(const std::string& map, const Eigen::Vector3f& point) const;
+  Result<std::vector<Eigen::Vector3f>> Voxels(const std::string& map, size_t max_voxels) const;
+  /// The map's resolution.
+  Result<double> Resolution(const std::string& map) const;
+
+  Result<std::vector<store::ModelRecord>> ListModels() const;
+  Result<store::ModelRecord> GetModel(int64_t id) const;
+  /// Queues a training job; returns its id.
+  Result<int64_t> StartTraining(const TrainRequest& request);
+  Result<store::JobRecord> GetJob(int64_t id) const;
+  /// Makes a stored model active and re-scores every stored segment; returns their count.
+  Result<size_t> ActivateModel(int64_t id);
+  int64_t ActiveModelId() const;
+
+  const std::vector<PluginInfo>& Plugins() const { return plugins_->plugins(); }
+  const std::vector<std::string>& FeatureNames() const;
+  const std::vector<std::string>& Warnings() const { return runtime_->warnings(); }
+  /// Uploads waiting or running.
+  size_t QueueDepth() const { return uploads_->Depth(); }
+  /// Stops taking uploads, finishes the accepted ones and the jobs, saves the octrees.
+  void Drain();
+  bool draining() const { return draining_; }
+  /// Totals over all maps.
+  size_t TotalSegments() const;
+  size_t TotalScans() const;
+  store::Store& store() { return *store_; }
+  /// Pipeline stage times of the last uploads (for metrics): sum and count per stage.
+  std::map<std::string, std::pair<double, int64_t>> StageTotals() const;
+
+ private:
+  AffmapService() = default;
+  static constexpr int kScansPerOctreeSnapshot = 20;
+  Status LoadInitialModel();
+  Status LoadMaps();
+  Result<std::shared_ptr<MapState>> MapOrError(const std::string& map) const;
+  Result<std::shared_ptr<MapState>> EnsureMapState(const std::string& name);
+  /// Runs one upload up to its durable store and merge; `after` gets the octree insertion to
+  /// run once the upload is answered.
+  Result<UploadResult> Ingest(const UploadRequest& request, std::function<void()>* after);
+  void InsertIntoOctree(MapState& state, int64_t scan_id,
+                        const std::vector<Eigen::Vector3f>& points_map,
+                        const Eigen::Vector3f& origin_map);
+  /// Stores the octree snapshot; hold state.octree_mutex.
+  void SaveOctreeLocked(MapState& state);
+  /// Adds a stored scan's segments to the merger (built first when missing); hold merge_mutex.
+  Status MergeScan(MapState& state, int64_t scan_id, std::vector<ViewSegment> segments);
+  /// Builds the merger from every stored scan but skip_scan_id; hold merge_mutex.
+  Status RebuildMerger(MapState& state, int64_t skip_scan_id);
+  /// Replays stored scans after after_scan_id into the octree (0: a fresh octree).
+  Status RebuildOctree(MapState& state, int64_t after_scan_id);
+  /// The merger's objects into the store and the read model; hold merge_mutex.
+  Status PublishObjects(MapState& state);
+  void RunTraining(int64_t job_id, TrainRequest request);
+  void UpdateJob(store::JobRecord& job, const std::string& state, double progress,
+                 const std::string& message);
+
+  ServiceConfig config_;
+  std::unique_ptr<store::Store> store_;
+  std::unique_ptr<PluginHost> plugins_;
+  std::unique_ptr<PipelineRuntime> runtime_;
+  MapRegistry maps_;
+  std::unique_ptr<WorkerPool> uploads_;
+  std::unique_ptr<WorkerPool> jobs_;
+  std::atomic<bool> draining_{false};
+  mutable std::mutex stage_mutex_;
+  std::map<std::string, std::pair<double, int64_t>> stage_totals_;
+};
+
+}  // namespace affmap

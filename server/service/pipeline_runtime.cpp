@@ -1,0 +1,50 @@
+#include "service/pipeline_runtime.h"
+
+namespace affmap {
+
+Result<std::unique_ptr<PipelineRuntime>> PipelineRuntime::Create(const ServiceConfig& config,
+                                                                  const PluginHost& host) {
+  std::unique_ptr<PipelineRuntime> runtime(new PipelineRuntime());
+  runtime->host_ = &host;
+  runtime->options_.pipeline = config.pipeline;
+  runtime->options_.entropy_form = config.entropy_form;
+  runtime->options_.merge = config.merge;
+  auto lookup = [&](const std::string& name) {
+    if (auto* loaded = host.Find(AFFMAP_PLUGIN_FEATURES, name)) return loaded;
+    runtime->warnings_.push_back("feature plugin " + name +
+                                 " not found in the plugin folders: using the built-in copy");
+    return BuiltinFeatureDescriptor(name);
+  };
+  if (Status added = AddPipelineFeatures(runtime->extractor_, config.pipeline, lookup);
+      !added.ok()) {
+    return added;
+  }
+  runtime->classifier_ = host.Find(AFFMAP_PLUGIN_CLASSIFIER, "classifier_logreg");
+  if (runtime->classifier_ == nullptr) {
+    runtime->warnings_.push_back(
+        "classifier plugin classifier_logreg not found in the plugin folders: using the built-in "
+        "copy");
+    runtime->classifier_ = DefaultClassifierDescriptor();
+  }
+  return runtime;
+}
+
+Result<AffordanceModel> PipelineRuntime::LoadModel(const ModelFile& file) const {
+  const affmap_plugin_descriptor* classifier =
+      host_->Find(AFFMAP_PLUGIN_CLASSIFIER, file.classifier_name);
+  return AffordanceModel::Create(file, extractor_.feature_names(),
+                                 classifier != nullptr ? classifier : classifier_);
+}
+
+void PipelineRuntime::Activate(int64_t id, AffordanceModel model) {
+  auto active = std::make_shared<const ActiveModel>(ActiveModel{id, std::move(model)});
+  std::lock_guard lock(active_mutex_);
+  active_ = std::move(active);
+}
+
+std::shared_ptr<const ActiveModel> PipelineRuntime::Active() const {
+  std::lock_guard lock(active_mutex_);
+  return active_;
+}
+
+}  // namespace affmap

@@ -1,0 +1,216 @@
+// Models and training jobs: rows from labelled segments and generated scenes, Table II by
+// grouped cross-validation, a model stored and optionally activated; activation re-scores.
+#include <cstdio>
+#include <filesystem>
+#include <sstream>
+
+#include "grouping/entropy.h"
+#include "learning/cross_validation.h"
+#include "learning/metrics.h"
+#include "pipeline/labelled_rows.h"
+#include "service/service_internal.h"
+#include "store/clock.h"
+#include "synth/generator.h"
+
+namespace affmap {
+namespace {
+
+/// Feature rows with their truth and groups, from any source.
+struct TrainingRows {
+  std::vector<std::vector<float>> features;
+  std::vector<LabelTruth> truth;
+  std::vector<int> group;
+  std::vector<std::string> sources;
+};
+
+Eigen::MatrixXf ToMatrix(const std::vector<std::vector<float>>& rows, size_t cols) {
+  Eigen::MatrixXf m(rows.size(), cols);
+  for (size_t r = 0; r < rows.size(); ++r) {
+    for (size_t c = 0; c < cols; ++c) m(r, c) = rows[r][c];
+  }
+  return m;
+}
+
+}  // namespace
+
+Result<std::vector<store::ModelRecord>> AffmapService::ListModels() const {
+  return store_->ListModels();
+}
+
+Result<store::ModelRecord> AffmapService::GetModel(int64_t id) const { return store_->GetModel(id); }
+
+Result<store::JobRecord> AffmapService::GetJob(int64_t id) const { return store_->GetJob(id); }
+
+Result<int64_t> AffmapService::StartTraining(const TrainRequest& request) {
+  if (draining_) return Status(ErrorCode::kUnavailable, "the server is shutting down");
+  store::JobRecord job;
+  job.kind = "train";
+  job.state = "queued";
+  job.message = "waiting for the training worker";
+  job.params_json = nlohmann::json{{"name", request.name}, {"maps", request.maps},
+                                   {"folds", request.folds}, {"l2", request.l2},
+                                   {"activate", request.activate}}
+                        .dump();
+  job.created_at = job.updated_at = store::NowRfc3339();
+  auto id = store_->InsertJob(job);
+  if (!id.ok()) return id.status();
+  const int64_t job_id = *id;
+  if (!jobs_->TrySubmit([this, job_id, request] { RunTraining(job_id, request); })) {
+    job.id = job_id;
+    UpdateJob(job, "failed", 0, "too many training jobs queued");
+    return Status(ErrorCode::kUnavailable, "too many training jobs queued");
+  }
+  return job_id;
+}
+
+void AffmapService::UpdateJob(store::JobRecord& job, const std::string& state, double progress,
+                              const std::string& message) {
+  job.state = state;
+  job.progress = progress;
+  job.message = message;
+  job.updated_at = store::NowRfc3339();
+  if (Status updated = store_->UpdateJob(job); !updated.ok()) {
+    std::fprintf(stderr, "affmapd: job %lld: %s\n", static_cast<long long>(job.id),
+                 updated.ToString().c_str());
+  }
+}
+
+void AffmapService::RunTraining(int64_t job_id, TrainRequest request) {
+  auto loaded = store_->GetJob(job_id);
+  if (!loaded.ok()) return;
+  store::JobRecord job = *loaded;
+  auto fail = [&](const Status& status) {
+    job.error_json = nlohmann::json{{"code", ErrorCodeName(status.code())},
+                                    {"message", status.message()}}
+                         .dump();
+    UpdateJob(job, "failed", job.progress, status.message());
+  };
+  UpdateJob(job, "running", 0.05, "gathering labelled segments");
+  const size_t cols = FeatureNames().size();
+  TrainingRows rows;
+  if (request.use_labelled) {
+    auto labelled = store_->LabelledSegments(request.maps);
+    if (!labelled.ok()) return fail(labelled.status());
+    for (const auto& s : *labelled) {
+      if (s.features.size() != cols || !s.labels) continue;
+      rows.features.push_back(s.features);
+      rows.truth.push_back(s.labels->labels);
+      rows.group.push_back(static_cast<int>(s.scan_id));
+    }
+    rows.sources.push_back(std::to_string(rows.truth.size()) + " labelled segments");
+  }
+  if (request.synthetic_seeds) {
+    UpdateJob(job, "running", 0.1, "generating scenes");
+    const auto folder = std::filesystem::path(config_.data_dir) / "jobs" / std::to_string(job_id);
+    synth::SynthOptions synth;
+    synth.out_dir = folder;
+    synth.first_seed = request.synthetic_seeds->first;
+    synth.last_seed = request.synthetic_seeds->second;
+    synth.profile = runtime_->Active()->model.file().robot_profile;
+    std::ostringstream progress;
+    if (Status generated = synth::GenerateScenes(synth, progress); !generated.ok()) return fail(generated);
+    UpdateJob(job, "running", 0.3, "segmenting generated scenes");
+    auto folders = FindSceneFolders({folder});
+    if (!folders.ok()) return fail(folders.status());
+    auto scene_rows = BuildLabelledRows(*folders, runtime_->extractor(),
+                                        runtime_->options().pipeline, progress);
+    std::error_code ignored;
+    std::filesystem::remove_all(folder, ignored);
+    if (!scene_rows.ok()) return fail(scene_rows.status());
+    const int group_offset = 1 << 30;  // apart from scan ids
+    for (Eigen::Index r = 0; r < scene_rows->features.rows(); ++r) {
+      std::vector<float> row(cols);
+      for (size_t c = 0; c < cols; ++c) row[c] = scene_rows->features(r, c);
+      rows.features.push_back(std::move(row));
+      rows.truth.push_back(scene_rows->truth[r]);
+      rows.group.push_back(group_offset + scene_rows->group[r]);
+    }
+    rows.sources.push_back(std::to_string(scene_rows->truth.size()) + " segments of " +
+                           std::to_string(scene_rows->scene_names.size()) + " generated scenes");
+  }
+  if (rows.truth.size() < 10) {
+    return fail(Status(ErrorCode::kInvalidValue,
+                       "only " + std::to_string(rows.truth.size()) +
+                           " labelled segments: at least 10 are needed to train"));
+  }
+  const Eigen::MatrixXf features = ToMatrix(rows.features, cols);
+  const nlohmann::json options = {{"l2", request.l2}};
+  nlohmann::json table2 = nullptr;
+  const std::set<int> groups(rows.group.begin(), rows.group.end());
+  if (request.folds >= 2 && static_cast<int>(groups.size()) >= request.folds) {
+    UpdateJob(job, "running", 0.6, "cross-validating");
+    auto cv = CrossValidate(features, rows.truth, rows.group, request.folds,
+                            runtime_->classifier(), options);
+    if (!cv.ok()) return fail(cv.status());
+    table2 = Table2ToJson(cv->table);
+  }
+  UpdateJob(job, "running", 0.85, "training the final model");
+  auto classifier = Classifier::Create(runtime_->classifier());
+  if (!classifier.ok()) return fail(classifier.status());
+  if (Status trained = classifier->Train(features, rows.truth, options); !trained.ok()) {
+    return fail(trained);
+  }
+  ModelFile file;
+  file.classifier_name = classifier->name();
+  file.classifier_version = classifier->version();
+  file.feature_names = FeatureNames();
+  file.robot_profile = runtime_->Active()->model.file().robot_profile;
+  file.training.scenes = rows.sources;
+  file.training.segments = rows.truth.size();
+  file.training.created_at = CurrentUtcTimestamp();
+  file.parameters = classifier->parameters();
+  if (!table2.is_null()) file.metrics = {{"cross_validation", table2}, {"folds", request.folds}};
+  store::ModelRecord record;
+  record.name = request.name.empty() ? "model of job " + std::to_string(job_id) : request.name;
+  record.source = "trained";
+  record.model_json = ModelFileToString(file);
+  record.metrics_json = table2.is_null() ? "" : table2.dump();
+  record.created_at = store::NowRfc3339();
+  auto model_id = store_->InsertModel(record);
+  if (!model_id.ok()) return fail(model_id.status());
+  if (request.activate) {
+    UpdateJob(job, "running", 0.95, "activating and re-scoring");
+    if (auto activated = ActivateModel(*model_id); !activated.ok()) return fail(activated.status());
+  }
+  job.result_json = nlohmann::json{{"model_id", *model_id}, {"table2", table2}}.dump();
+  UpdateJob(job, "succeeded", 1.0, "trained on " + std::to_string(rows.truth.size()) + " segments");
+}
+
+Result<size_t> AffmapService::ActivateModel(int64_t id) {
+  auto record = store_->GetModel(id);
+  if (!record.ok()) return record.status();
+  auto file = ParseModelFile(record->model_json);
+  if (!file.ok()) return file.status();
+  auto model = runtime_->LoadModel(*file);
+  if (!model.ok()) {
+    return Status(ErrorCode::kConflict,
+                  "model " + std::to_string(id) + " does not fit this pipeline: " +
+                      model.status().message());
+  }
+  auto all = store_->AllSegmentFeatures();
+  if (!all.ok()) return all.status();
+  const size_t cols = FeatureNames().size();
+  std::vector<store::SegmentScore> scores;
+  std::vector<std::vector<float>> feature_rows;
+  std::vector<int64_t> ids;
+  for (auto& s : *all) {
+    if (s.features.size() != cols) continue;
+    feature_rows.push_back(std::move(s.features));
+    ids.push_back(s.id);
+  }
+  if (!ids.empty()) {
+    auto probabilities = model->Predict(ToMatrix(feature_rows, cols));
+    if (!probabilities.ok()) return probabilities.status();
+    for (size_t i = 0; i < ids.size(); ++i) {
+      scores.push_back({ids[i], (*probabilities)[i],
+                        LabelEntropy((*probabilities)[i], config_.entropy_form)});
+    }
+  }
+  if (Status updated = store_->UpdateScores(scores); !updated.ok()) return updated;
+  if (Status set = store_->SetActiveModel(id); !set.ok()) return set;
+  for (const auto& state : maps_.All()) state->reads.SetScores(scores);
+  runtime_->Activate(id, std::move(model).value());
+  return scores.size();
+}
+
+}  // namespace affmap

@@ -1,0 +1,95 @@
+/* A tiny feature plugin for the plugin host's tests. Compile definitions make it broken in one
+ * way each (see CMakeLists.txt):
+ *   TP_NAME "x"         the descriptor's name (default "good_features")
+ *   TP_ABI_MAJOR, TP_ABI_MINOR   the declared ABI (default the SDK's)
+ *   TP_KIND n           the declared kind (default AFFMAP_PLUGIN_FEATURES)
+ *   TP_CREATE_FAILS     create returns NULL with a message
+ *   TP_NULL_VTABLE      no features vtable
+ *   TP_NULL_COMPUTE     a features vtable without compute
+ *   TP_NULL_DESCRIPTOR  the entry point returns NULL
+ *   TP_NO_ENTRY         exports another symbol instead of affmap_plugin_v1
+ * Plain C with file-static data only, so dlclose really unloads it. */
+#include <stdlib.h>
+#include <string.h>
+
+#include "sdk/affmap_plugin.h"
+
+#ifndef TP_NAME
+#define TP_NAME "good_features"
+#endif
+#ifndef TP_ABI_MAJOR
+#define TP_ABI_MAJOR AFFMAP_ABI_MAJOR
+#endif
+#ifndef TP_ABI_MINOR
+#define TP_ABI_MINOR AFFMAP_ABI_MINOR
+#endif
+#ifndef TP_KIND
+#define TP_KIND AFFMAP_PLUGIN_FEATURES
+#endif
+
+#define TP_EXPORT __attribute__((visibility("default")))
+/* Each variant uses only some of the pieces below. */
+#define TP_UNUSED __attribute__((unused))
+
+TP_UNUSED static const char* const kFeatureNames[] = {"test_alpha", "test_beta"};
+TP_UNUSED static int instance_tag;
+
+TP_UNUSED static void write_error(affmap_error* err, const char* message) {
+  if (err == NULL || err->text == NULL || err->capacity == 0) return;
+  strncpy(err->text, message, err->capacity - 1);
+  err->text[err->capacity - 1] = '\0';
+}
+
+static void* create(const char* config_json, affmap_error* err) {
+  (void)config_json;
+#ifdef TP_CREATE_FAILS
+  write_error(err, "test plugin refuses to start");
+  return NULL;
+#else
+  (void)err;
+  return &instance_tag;
+#endif
+}
+
+static void destroy(void* self) { (void)self; }
+
+TP_UNUSED static size_t num_features(void* self) {
+  (void)self;
+  return sizeof(kFeatureNames) / sizeof(kFeatureNames[0]);
+}
+
+TP_UNUSED static const char* feature_name(void* self, size_t i) {
+  return i < num_features(self) ? kFeatureNames[i] : NULL;
+}
+
+TP_UNUSED static int compute(void* self, const affmap_segmented_view* view, float* out,
+                             affmap_error* err) {
+  size_t count = view->num_segments * num_features(self);
+  (void)err;
+  for (size_t i = 0; i < count; ++i) out[i] = 1.0f;
+  return 0;
+}
+
+#ifdef TP_NULL_COMPUTE
+TP_UNUSED static const affmap_feature_vtable kVtable = {&num_features, &feature_name, NULL};
+#else
+TP_UNUSED static const affmap_feature_vtable kVtable = {&num_features, &feature_name, &compute};
+#endif
+
+#ifdef TP_NULL_VTABLE
+#define TP_VTABLE NULL
+#else
+#define TP_VTABLE (&kVtable)
+#endif
+
+TP_UNUSED static const affmap_plugin_descriptor kDescriptor = {
+    TP_ABI_MAJOR, TP_ABI_MINOR, (affmap_plugin_kind)(TP_KIND), TP_NAME, "0.1.0", &create, &destroy,
+    TP_VTABLE,    NULL};
+
+#ifdef TP_NO_ENTRY
+TP_EXPORT const affmap_plugin_descriptor* affmap_plugin_v0(void) { return &kDescriptor; }
+#elif defined(TP_NULL_DESCRIPTOR)
+TP_EXPORT const affmap_plugin_descriptor* affmap_plugin_v1(void) { return NULL; }
+#else
+TP_EXPORT const affmap_plugin_descriptor* affmap_plugin_v1(void) { return &kDescriptor; }
+#endif
