@@ -1,0 +1,3 @@
+affmap_add_test(service_test
+  SOURCES push_directions_test.cpp read_model_test.cpp worker_pool_test.cpp service_test.cpp
+  LIBS affmap_service affmap_synth affmap_cloud_io)

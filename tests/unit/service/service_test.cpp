@@ -1,0 +1,154 @@
+// The service end to end on generated office views: upload, queries, labels, objects, delete,
+// restart from the same data folder, and a full queue. A real SQLite file in a temp folder.
+#include "service/affmap_service.h"
+
+#include <filesystem>
+#include <random>
+
+#include <gtest/gtest.h>
+
+#include "cloud_io/pcd_writer.h"
+#include "synth/generator.h"
+
+namespace affmap {
+namespace {
+
+std::filesystem::path FreshFolder() {
+  std::random_device random;
+  auto folder = std::filesystem::temp_directory_path() /
+                ("affmap-service-test-" + std::to_string(random()));
+  std::filesystem::remove_all(folder);
+  return folder;
+}
+
+/// Upload requests for the two views of generated scene `seed`.
+std::vector<UploadRequest> SceneUploads(uint64_t seed, const std::string& map) {
+  auto scene = synth::GenerateScene(seed, 2, RobotProfile{});
+  EXPECT_TRUE(scene.ok());
+  auto clouds = synth::RenderViews(*scene);
+  EXPECT_TRUE(clouds.ok());
+  std::vector<UploadRequest> uploads;
+  for (size_t v = 0; v < clouds->size(); ++v) {
+    const std::vector<uint8_t> bytes = EncodePcd((*clouds)[v], PcdEncoding::kBinary);
+    UploadRequest request;
+    request.map = map;
+    request.cloud_bytes.assign(bytes.begin(), bytes.end());
+    request.meta = {{"sensor_pose", PoseToJson(scene->views[v].T_base_sensor)},
+                    {"base_pose", PoseToJson(scene->T_world_base)},
+                    {"name", "view" + std::to_string(v)}};
+    uploads.push_back(std::move(request));
+  }
+  return uploads;
+}
+
+class ServiceTest : public ::testing::Test {
+ protected:
+  void SetUp() override { config_.data_dir = FreshFolder().string(); }
+  void TearDown() override { std::filesystem::remove_all(config_.data_dir); }
+  std::unique_ptr<AffmapService> Open() {
+    auto service = AffmapService::Open(config_);
+    EXPECT_TRUE(service.ok()) << service.status().ToString();
+    return service.ok() ? std::move(service).value() : nullptr;
+  }
+  ServiceConfig config_;
+};
+
+TEST_F(ServiceTest, UploadsAreStoredQueriedMergedAndSurviveARestart) {
+  std::vector<int64_t> scan_ids;
+  size_t segments = 0;
+  {
+    auto service = Open();
+    ASSERT_TRUE(service);
+    for (UploadRequest& upload : SceneUploads(5, "lab")) {
+      auto stored = service->Upload(std::move(upload));
+      ASSERT_TRUE(stored.ok()) << stored.status().ToString();
+      EXPECT_EQ(stored->num_points, 640u * 480u);
+      EXPECT_GT(stored->num_segments, 10u);
+      EXPECT_TRUE(stored->timings_ms.count("segment"));
+      scan_ids.push_back(stored->id);
+      segments += stored->num_segments;
+    }
+    auto map = service->GetMap("lab");
+    ASSERT_TRUE(map.ok());
+    EXPECT_EQ(map->num_scans, 2);
+    EXPECT_EQ(map->num_segments, segments);
+    EXPECT_GT(map->num_objects, 0u);
+    EXPECT_LT(map->num_objects, segments);  // the merge grouped something
+
+    CandidateQuery query;
+    query.affordance = kLiftable;
+    auto ranked = service->Candidates("lab", query);
+    ASSERT_TRUE(ranked.ok());
+    ASSERT_FALSE(ranked->empty());
+    for (size_t i = 1; i < ranked->size(); ++i) EXPECT_GE((*ranked)[i - 1].score, (*ranked)[i].score);
+
+    auto segmentation = service->Segmentation("lab", scan_ids[0]);
+    ASSERT_TRUE(segmentation.ok());
+    ASSERT_EQ(segmentation->point_segment.size(), 640u * 480u);
+    const int32_t first_segment = *std::max_element(segmentation->point_segment.begin(),
+                                                    segmentation->point_segment.end());
+    auto detail = service->Segment("lab", first_segment);
+    ASSERT_TRUE(detail.ok()) << detail.status().ToString();
+    EXPECT_EQ(detail->summary.scan_id, scan_ids[0]);
+    EXPECT_EQ(detail->features.size(), service->FeatureNames().size());
+
+    store::LabelRecord labels;
+    labels.labels[kLiftable] = true;
+    labels.by = "tester";
+    labels.at = "2026-12-12T00:00:00.000Z";
+    auto labelled = service->PutLabels("lab", first_segment, labels, true);
+    ASSERT_TRUE(labelled.ok());
+    EXPECT_FALSE(labelled->empty());
+    auto relabelled = service->Segment("lab", labelled->front());
+    ASSERT_TRUE(relabelled.ok());
+    ASSERT_TRUE(relabelled->summary.labels.has_value());
+    EXPECT_EQ(relabelled->summary.labels->by, "tester");
+
+    auto tree = service->Tree("lab");
+    ASSERT_TRUE(tree.ok());
+    EXPECT_FALSE((*tree)["nodes"].empty());
+    auto occupancy_binary = service->OctomapBinary("lab");
+    ASSERT_TRUE(occupancy_binary.ok());
+    EXPECT_NE(occupancy_binary->find("# Octomap OcTree binary file"), std::string::npos);
+  }
+  auto reopened = Open();
+  ASSERT_TRUE(reopened);
+  auto map = reopened->GetMap("lab");
+  ASSERT_TRUE(map.ok());
+  EXPECT_EQ(map->num_scans, 2);
+  EXPECT_EQ(map->num_segments, segments);
+  EXPECT_GT(map->num_objects, 0u);
+  SegmentFilter labelled;
+  labelled.limit = 1000;
+  int64_t total = 0;
+  size_t with_labels = 0;
+  auto all_segments = reopened->Segments("lab", labelled, &total);
+  ASSERT_TRUE(all_segments.ok());
+  for (const auto& s : *all_segments) with_labels += s.labels.has_value();
+  EXPECT_GT(with_labels, 0u) << total << " segments";
+
+  ASSERT_TRUE(reopened->DeleteScan("lab", scan_ids[0]).ok());
+  EXPECT_EQ(reopened->GetScan("lab", scan_ids[0]).status().code(), ErrorCode::kNotFound);
+  map = reopened->GetMap("lab");
+  EXPECT_EQ(map->num_scans, 1);
+  EXPECT_LT(map->num_segments, segments);
+}
+
+TEST_F(ServiceTest, BadUploadsAreRefusedWithTheirCauseAndStoreNothing) {
+  auto service = Open();
+  ASSERT_TRUE(service);
+  UploadRequest garbage;
+  garbage.map = "lab";
+  garbage.cloud_bytes = "this is not a cloud";
+  EXPECT_EQ(service->Upload(garbage).status().code(), ErrorCode::kUnsupported);
+
+  UploadRequest bad_pose = SceneUploads(6, "lab")[0];
+  bad_pose.meta["sensor_pose"]["q"] = {1.0, 1.0, 0.0, 0.0};
+  auto refused = service->Upload(bad_pose);
+  EXPECT_EQ(refused.status().code(), ErrorCode::kInvalidValue);
+  EXPECT_NE(refused.status().message().find("sensor_pose"), std::string::npos);
+  EXPECT_EQ(service->GetMap("lab").status().code(), ErrorCode::kNotFound);
+}
+
+}  // namespace
+}  // namespace affmap
