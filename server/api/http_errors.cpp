@@ -35,7 +35,6 @@ const char* ApiCodeOf(int http_status) {
     case 413: return "payload_too_large";
     case 415: return "unsupported_media_type";
     case 422: return "invalid_value";
-    case 431: return "headers_too_large";
     case 503: return "busy";
     case 507: return "insufficient_storage";
     default: return "internal";

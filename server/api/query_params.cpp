@@ -5,7 +5,6 @@
 #include <cmath>
 #include <cstring>
 #include <set>
-#include <sstream>
 
 namespace affmap::api {
 
@@ -66,17 +65,19 @@ std::optional<std::string> TextParam(const httplib::Request& req, const char* na
 Result<std::optional<std::vector<double>>> NumberListParam(const httplib::Request& req,
                                                            const char* name, size_t count) {
   if (!req.has_param(name)) return std::optional<std::vector<double>>();
+  const std::string text = req.get_param_value(name);
   std::vector<double> values;
-  std::stringstream parts(req.get_param_value(name));
-  std::string part;
-  while (std::getline(parts, part, ',')) {
-    auto value = ParseNumber(part);
-    if (!value) break;
-    values.push_back(*value);
+  size_t start = 0;
+  bool well_formed = true;
+  while (well_formed) {
+    const size_t comma = text.find(',', start);
+    auto value = ParseNumber(text.substr(start, comma == std::string::npos ? comma : comma - start));
+    well_formed = value.has_value();
+    if (value) values.push_back(*value);
+    if (comma == std::string::npos) break;
+    start = comma + 1;
   }
-  if (values.size() != count || std::count(req.get_param_value(name).begin(),
-                                           req.get_param_value(name).end(), ',') !=
-                                    static_cast<long>(count - 1)) {
+  if (!well_formed || values.size() != count) {
     return Status(ErrorCode::kInvalidArgument, std::string("query parameter '") + name +
                                                    "' must be " + std::to_string(count) +
                                                    " finite numbers separated by commas");

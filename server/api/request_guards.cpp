@@ -15,7 +15,7 @@ bool HasControlCharacter(const std::string& value) {
 
 GuardVerdict CheckRequest(const httplib::Request& req, const ApiConfig& config) {
   if (req.headers.size() > config.max_headers) {
-    return Refuse(431, "too many header lines (at most " + std::to_string(config.max_headers) + ")");
+    return Refuse(413, "too many header lines (at most " + std::to_string(config.max_headers) + ")");
   }
   size_t header_bytes = 0;
   for (const auto& [key, value] : req.headers) {
@@ -26,7 +26,7 @@ GuardVerdict CheckRequest(const httplib::Request& req, const ApiConfig& config) 
     }
   }
   if (header_bytes > config.max_header_bytes) {
-    return Refuse(431, "headers are too large (at most " + std::to_string(config.max_header_bytes) +
+    return Refuse(413, "headers are too large (at most " + std::to_string(config.max_header_bytes) +
                            " bytes)");
   }
   if (req.get_header_value_count("REMOTE_ADDR") > 1 || req.get_header_value_count("REMOTE_PORT") > 1) {

@@ -17,7 +17,7 @@ struct GuardVerdict {
   std::string message;
 };
 
-/// The checks: header count and total size (431), CR, LF or NUL in a header value (400), more
+/// The checks: header count and total size (413), CR, LF or NUL in a header value (400), more
 /// than one REMOTE_ADDR/REMOTE_PORT header (the library adds one; a second came from the client:
 /// 400), Transfer-Encoding (411: a Content-Length is required), Content-Length beyond the body
 /// limit (413) or not a number (400), "..", NUL or a backslash in the path (400).

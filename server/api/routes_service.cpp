@@ -1,4 +1,5 @@
 // Plugins, health, metrics and the OpenAPI document.
+#include <filesystem>
 #include <sstream>
 
 // Eigen (through the service) must come before httplib.h, whose <resolv.h> defines _res.
@@ -10,11 +11,18 @@
 namespace affmap::api {
 namespace {
 
+nlohmann::json NullIfEmpty(const std::string& text) {
+  return text.empty() ? nlohmann::json(nullptr) : nlohmann::json(text);
+}
+
+/// A plugin; one skipped before its descriptor was read is named after its file.
 nlohmann::json PluginJson(const PluginInfo& plugin) {
-  return {{"name", plugin.name},
-          {"kind", plugin.kind},
+  const std::string name =
+      plugin.name.empty() ? std::filesystem::path(plugin.path).stem().string() : plugin.name;
+  return {{"name", name.empty() ? plugin.path : name},
+          {"kind", NullIfEmpty(plugin.kind)},
           {"version", plugin.version},
-          {"abi", plugin.abi},
+          {"abi", NullIfEmpty(plugin.abi)},
           {"path", plugin.path},
           {"status", plugin.loaded ? "loaded" : "skipped"},
           {"error", plugin.error.empty() ? nlohmann::json(nullptr) : nlohmann::json(plugin.error)},
@@ -51,7 +59,7 @@ void ApiServer::RegisterServiceRoutes() {
     for (const PluginInfo& plugin : service_.Plugins()) items.push_back(PluginJson(plugin));
     WriteJson(res, 200, nlohmann::json{{"plugins", items}, {"warnings", service_.Warnings()}}.dump());
   });
-  Route("GET", "/v1/openapi.json", "openapi", Role::kNone, [](const auto&, auto& res) {
+  Route("GET", "/v1/openapi.json", "openapi", Role::kRead, [](const auto&, auto& res) {
     WriteJson(res, 200, OpenApiDocument().dump());
   });
   Route("GET", "/healthz", "healthz", Role::kNone, [this](const auto&, auto& res) {

@@ -154,6 +154,52 @@ std::string OccupancyMap::WriteBinary() const {
   return std::move(out).str();
 }
 
+namespace {
+constexpr std::string_view kSnapshotMagic = "affmap-octree 1 ";
+}  // namespace
+
+std::string OccupancyMap::WriteSnapshot() const {
+  std::shared_lock lock(impl_->mutex);
+  std::ostringstream out;
+  out.precision(17);
+  out << kSnapshotMagic << impl_->tree.getResolution() << " " << impl_->tree.size() << "\n";
+  if (impl_->tree.size() > 0) impl_->tree.writeData(out);
+  return std::move(out).str();
+}
+
+Result<std::unique_ptr<OccupancyMap>> OccupancyMap::FromSnapshot(const OccupancyMapConfig& config,
+                                                                 std::string_view snapshot) {
+  using MapResult = Result<std::unique_ptr<OccupancyMap>>;
+  Status valid = config.Validate();
+  if (!valid.ok()) return valid;
+  const size_t newline = snapshot.find('\n');
+  if (snapshot.substr(0, kSnapshotMagic.size()) != kSnapshotMagic || newline == std::string::npos ||
+      snapshot.size() > 8 * map_internal::kMaxBtBytes) {
+    return MapResult(ErrorCode::kInvalidArgument, "octree snapshot: not an affmap-octree 1 file");
+  }
+  std::istringstream header{std::string(snapshot.substr(kSnapshotMagic.size(), newline))};
+  double resolution_m = 0;
+  size_t num_nodes = 0;
+  if (!(header >> resolution_m >> num_nodes) ||
+      std::fabs(resolution_m - config.resolution_m) > 1e-9 * config.resolution_m) {
+    return MapResult(ErrorCode::kInvalidArgument,
+                     "octree snapshot: bad header or a resolution other than the map's");
+  }
+  try {
+    auto impl = std::make_unique<Impl>(config);
+    if (num_nodes > 0) {
+      std::istringstream in{std::string(snapshot.substr(newline + 1))};
+      impl->tree.readData(in);
+      if (!in || impl->tree.size() != num_nodes) {
+        return MapResult(ErrorCode::kInvalidArgument, "octree snapshot: the node data do not parse");
+      }
+    }
+    return std::unique_ptr<OccupancyMap>(new OccupancyMap(std::move(impl)));
+  } catch (const std::exception& e) {
+    return MapResult(ErrorCode::kInvalidArgument, std::string("octree snapshot: ") + e.what());
+  }
+}
+
 std::vector<Eigen::Vector3f> OccupancyMap::OccupiedVoxels(size_t max_voxels) const {
   std::vector<Eigen::Vector3f> centres;
   std::shared_lock lock(impl_->mutex);

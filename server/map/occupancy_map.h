@@ -66,6 +66,13 @@ class OccupancyMap {
   OccupancyAnswer Query(const Eigen::Vector3f& point_map) const;
   /// The OctoMap binary tree (.bt file bytes, as OcTree::writeBinaryConst writes them).
   std::string WriteBinary() const;
+  /// The whole tree with every leaf's log-odds (OctoMap's full node data behind a one-line
+  /// "affmap-octree 1 <resolution> <nodes>" header), for the server's own snapshots.
+  std::string WriteSnapshot() const;
+  /// A map restored from WriteSnapshot bytes; kInvalidArgument when they do not parse or their
+  /// resolution differs from the config's.
+  static Result<std::unique_ptr<OccupancyMap>> FromSnapshot(const OccupancyMapConfig& config,
+                                                            std::string_view snapshot);
   /// Centres of occupied voxels (at most max_voxels, in a fixed order: the tree's leaf order;
   /// a pruned occupied leaf is listed as each of its resolution-sized voxels).
   std::vector<Eigen::Vector3f> OccupiedVoxels(size_t max_voxels) const;

@@ -25,6 +25,7 @@ Result<AffordanceModel> AffordanceModel::Create(ModelFile model,
 
 Result<std::vector<LabelProbabilities>> AffordanceModel::Predict(
     const Eigen::MatrixXf& features) const {
+  if (features.rows() == 0) return std::vector<LabelProbabilities>();
   return classifier_.Predict(features);
 }
 

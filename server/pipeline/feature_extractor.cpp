@@ -57,6 +57,7 @@ Status FeatureExtractor::Add(const affmap_plugin_descriptor* descriptor,
 Result<Eigen::MatrixXf> FeatureExtractor::Compute(const affmap_segmented_view& view) const {
   Eigen::MatrixXf features(static_cast<Eigen::Index>(view.num_segments),
                            static_cast<Eigen::Index>(names_.size()));
+  if (view.num_segments == 0) return features;  // nothing to describe
   Eigen::Index column = 0;
   std::vector<float> block;
   for (const auto& plugin : plugins_) {

@@ -36,8 +36,11 @@ Result<Segmentation> SegmentWithPcl(const Cloud& cloud, const SegmentationConfig
   FiniteCloud finite = CollectFinite(cloud);
   const int k = config.unorganised_neighbours;
   if (finite.points->size() <= static_cast<size_t>(k)) {
-    return Status(ErrorCode::kInvalidValue, "too few finite points to segment (" +
-                                                std::to_string(finite.points->size()) + ")");
+    // Too few points for k neighbours: a valid cloud with nothing to segment.
+    Segmentation none;
+    none.point_segment.assign(cloud.size(), -1);
+    none.normals_sensor.assign(cloud.size(), Eigen::Vector3f::Constant(NAN));
+    return none;
   }
   auto tree = std::make_shared<pcl::search::KdTree<pcl::PointXYZ>>();
   pcl::PointCloud<pcl::Normal>::Ptr normals(new pcl::PointCloud<pcl::Normal>);

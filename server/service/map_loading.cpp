@@ -118,7 +118,7 @@ Result<std::shared_ptr<MapState>> LoadMapState(const store::Store& store,
 
   const OccupancyMapConfig octree_config = OctreeConfigOf(record, config);
   if (auto snapshot = store.LoadOctree(record.name); snapshot.ok()) {
-    auto octree = OccupancyMap::FromBinary(octree_config, snapshot->first);
+    auto octree = OccupancyMap::FromSnapshot(octree_config, snapshot->first);
     if (octree.ok()) {
       state->SetOctree(std::move(octree).value());
       state->octree_last_scan_id = snapshot->second;

@@ -221,7 +221,7 @@ void AffmapService::InsertIntoOctree(MapState& state, int64_t scan_id,
 
 void AffmapService::SaveOctreeLocked(MapState& state) {
   const int64_t complete = state.OctreeCompleteUpTo();
-  if (Status saved = store_->SaveOctree(state.record.name, state.Octree()->WriteBinary(), complete);
+  if (Status saved = store_->SaveOctree(state.record.name, state.Octree()->WriteSnapshot(), complete);
       !saved.ok()) {
     std::fprintf(stderr, "affmapd: octree snapshot of map %s failed: %s\n",
                  state.record.name.c_str(), saved.ToString().c_str());
@@ -340,15 +340,12 @@ Status AffmapService::DeleteScan(const std::string& map, int64_t id) {
                    merged.ToString().c_str());
     }
   }
-  std::shared_ptr<MapState> state_ptr = *state_or;
-  auto rebuild = [this, state_ptr] {
-    std::lock_guard merge_lock(state_ptr->merge_mutex);
-    if (Status rebuilt = RebuildOctree(*state_ptr, 0); !rebuilt.ok()) {
-      std::fprintf(stderr, "affmapd: octree rebuild of map %s failed: %s\n",
-                   state_ptr->record.name.c_str(), rebuilt.ToString().c_str());
-    }
-  };
-  if (!uploads_->TrySubmit(rebuild)) rebuild();
+  // A fresh octree from the remaining scans, swapped in whole: queries go on meanwhile.
+  std::lock_guard merge_lock(state.merge_mutex);
+  if (Status rebuilt = RebuildOctree(state, 0); !rebuilt.ok()) {
+    std::fprintf(stderr, "affmapd: octree rebuild of map %s failed: %s\n", map.c_str(),
+                 rebuilt.ToString().c_str());
+  }
   return Status::Ok();
 }
 

@@ -43,6 +43,9 @@ Result<store::JobRecord> AffmapService::GetJob(int64_t id) const { return store_
 
 Result<int64_t> AffmapService::StartTraining(const TrainRequest& request) {
   if (draining_) return Status(ErrorCode::kUnavailable, "the server is shutting down");
+  for (const std::string& map : request.maps) {
+    if (auto state = MapOrError(map); !state.ok()) return state.status();
+  }
   store::JobRecord job;
   job.kind = "train";
   job.state = "queued";

@@ -189,8 +189,8 @@ class Store {
   Result<std::vector<ObjectRecord>> ListObjects(const std::string& map) const;
 
   // Map octree snapshots.
-  /// Stores the map's octree (.bt bytes) as of every scan with id <= last_scan_id; the map must
-  /// exist.
+  /// Stores the map's octree snapshot (OccupancyMap::WriteSnapshot) as of every scan with
+  /// id <= last_scan_id; the map must exist.
   Status SaveOctree(const std::string& map, const std::string& bt_bytes, int64_t last_scan_id);
   /// The stored octree and its last_scan_id, or kNotFound.
   Result<std::pair<std::string, int64_t>> LoadOctree(const std::string& map) const;

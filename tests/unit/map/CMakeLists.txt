@@ -6,6 +6,7 @@ affmap_add_test(map_test
     binary_test.cpp
     concurrency_test.cpp
     internals_test.cpp
+    snapshot_test.cpp
   LIBS affmap_map affmap_cloud_io)
 # The tests compare against plain OctoMap and look at the module's private headers.
 target_include_directories(map_test SYSTEM PRIVATE ${OCTOMAP_INCLUDE_DIRS})

@@ -1,0 +1,126 @@
+// Training a model from generated scenes as a job, and activating it (stored segments are
+// re-scored), then going back to the embedded model.
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <thread>
+
+#include "http_util.h"
+#include "suite_server.h"
+#include "test_clouds.h"
+
+namespace affmap::itest {
+namespace {
+
+class ModelsTest : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() { server_.Start({}); }
+  static void TearDownTestSuite() { server_.Stop(); }
+  void SetUp() override {
+    AFFMAP_REQUIRE_SERVER(server_);
+    client_ = server_.get()->Client();
+  }
+  httplib::Result PostModel(const std::string& body) {
+    return client_->Post("/v1/models", body, "application/json");
+  }
+  /// Polls the job until it ends (up to 5 minutes); its last state.
+  json WaitForJob(int64_t id) {
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::minutes(5);
+    json job;
+    double progress = 0;
+    while (std::chrono::steady_clock::now() < deadline) {
+      auto res = client_->Get(("/v1/jobs/" + std::to_string(id)).c_str());
+      EXPECT_TRUE(IsJson(res, 200, "common.schema.json#/$defs/Job"));
+      job = BodyJson(res);
+      if (job["state"] == "succeeded" || job["state"] == "failed") return job;
+      EXPECT_GE(job["progress"].get<double>(), progress - 1e-12) << "progress went back";
+      progress = job.value("progress", 0.0);
+      std::this_thread::sleep_for(std::chrono::milliseconds(500));
+    }
+    ADD_FAILURE() << "job " << id << " did not end in 5 minutes: " << job.dump();
+    return job;
+  }
+
+  static inline SuiteServer server_;
+  std::unique_ptr<httplib::Client> client_;
+};
+
+TEST_F(ModelsTest, BadTrainingRequests) {
+  EXPECT_TRUE(IsError(PostModel("{\"folds\": "), 400, "bad_request"));
+  EXPECT_TRUE(IsError(PostModel(R"({"synthetic_seeds": "1-2", "flods": 2})"), 400, "bad_request"));
+  EXPECT_TRUE(IsErrorAmong(PostModel(R"({"synthetic_seeds": "1-2", "folds": 1})"), {400, 422}));
+  EXPECT_TRUE(IsErrorAmong(PostModel(R"({"synthetic_seeds": "1-2", "l2": -1})"), {400, 422}));
+  EXPECT_TRUE(IsErrorAmong(PostModel("{}"), {400, 422}));  // no source
+  EXPECT_TRUE(IsErrorAmong(PostModel(R"({"synthetic_seeds": "banana"})"), {400, 422}));
+  EXPECT_TRUE(IsError(PostModel(R"({"maps": ["no-such-map"]})"), 404, "not_found"));
+}
+
+TEST_F(ModelsTest, TrainActivateRescore) {
+  const BoxScene scene;
+  auto up = UploadScan(*client_, "models", BoxScenePcd(scene, PcdEncoding::kBinary),
+                       BoxSceneMeta(scene, "m"));
+  ASSERT_TRUE(IsJson(up, 201, "scan_created.schema.json"));
+  const json before = BodyJson(client_->Get("/v1/maps/models/segments?limit=1000"));
+  ASSERT_FALSE(before["segments"].empty());
+  const json models_before = BodyJson(client_->Get("/v1/models"));
+  const int64_t embedded = models_before["active"];
+
+  auto post = PostModel(R"({"name": "itest", "synthetic_seeds": "1-2", "folds": 2})");
+  ASSERT_TRUE(IsJson(post, 202, "job_accepted.schema.json"));
+  const json job = BodyJson(post)["job"];
+  EXPECT_EQ(job["kind"], "train");
+  EXPECT_EQ(post->get_header_value("Location"), "/v1/jobs/" + job["id"].dump());
+  const json done = WaitForJob(job["id"]);
+  ASSERT_EQ(done["state"], "succeeded") << done.dump();
+  EXPECT_NEAR(done["progress"].get<double>(), 1.0, 1e-9);
+  ASSERT_TRUE(done["result"].is_object());
+  const json table2 = done["result"]["table2"];
+  EXPECT_TRUE(MatchesSchema(table2, "common.schema.json#/$defs/table2"));
+  EXPECT_EQ(table2["labels"].size(), 6u);
+  EXPECT_GT(table2["segments"].get<int>(), 0);
+  const int64_t trained = done["result"]["model_id"];
+
+  const json models = BodyJson(client_->Get("/v1/models"));
+  EXPECT_EQ(models["active"], embedded) << "training must not activate unless asked";
+  bool listed = false;
+  for (const auto& m : models["models"]) {
+    if (m["id"] != trained) continue;
+    listed = true;
+    EXPECT_EQ(m["name"], "itest");
+    EXPECT_EQ(m["source"], "trained");
+    EXPECT_FALSE(m["active"].get<bool>());
+    EXPECT_TRUE(m["metrics"].is_object());
+  }
+  EXPECT_TRUE(listed) << models.dump();
+
+  auto activate = client_->Post(("/v1/models/" + std::to_string(trained) + "/activate").c_str(), "",
+                                "application/json");
+  ASSERT_TRUE(IsJson(activate, 200, "model_activated.schema.json"));
+  const json activated = BodyJson(activate);
+  EXPECT_EQ(activated["model"]["id"], trained);
+  EXPECT_TRUE(activated["model"]["active"].get<bool>());
+  EXPECT_GE(activated["rescored_segments"].get<int>(), before["total"].get<int>());
+  EXPECT_EQ(BodyJson(client_->Get("/v1/models"))["active"], trained);
+  const json after = BodyJson(client_->Get("/v1/maps/models/segments?limit=1000"));
+  ASSERT_EQ(after["segments"].size(), before["segments"].size());
+  bool changed = false;
+  for (size_t i = 0; i < after["segments"].size(); ++i) {
+    changed =
+        changed || after["segments"][i]["probabilities"] != before["segments"][i]["probabilities"];
+  }
+  EXPECT_TRUE(changed) << "no stored segment was re-scored by the new model";
+
+  auto back = client_->Post(("/v1/models/" + std::to_string(embedded) + "/activate").c_str(), "",
+                            "application/json");
+  ASSERT_TRUE(IsJson(back, 200, "model_activated.schema.json"));
+  const json restored = BodyJson(client_->Get("/v1/maps/models/segments?limit=1000"));
+  for (size_t i = 0; i < restored["segments"].size(); ++i) {
+    for (const auto& [label, p] : before["segments"][i]["probabilities"].items()) {
+      EXPECT_NEAR(restored["segments"][i]["probabilities"][label].get<double>(), p.get<double>(),
+                  1e-9);
+    }
+  }
+}
+
+}  // namespace
+}  // namespace affmap::itest
