@@ -40,6 +40,12 @@ ApiServer::ApiServer(AffmapService& service, ApiConfig config)
   const int threads = std::max(config_.http_threads, 2);
   http_->new_task_queue = [threads] { return new httplib::ThreadPool(threads); };
   http_->set_tcp_nodelay(true);
+  // The library's default also sets SO_REUSEPORT, which lets a second server bind the same
+  // port and take half of its connections: allow only quick restarts.
+  http_->set_socket_options([](socket_t sock) {
+    int yes = 1;
+    setsockopt(sock, SOL_SOCKET, SO_REUSEADDR, reinterpret_cast<const void*>(&yes), sizeof(yes));
+  });
   const auto timeout_us = static_cast<time_t>(config_.request_timeout_s * 1e6);
   http_->set_read_timeout(timeout_us / 1000000, timeout_us % 1000000);
   http_->set_write_timeout(timeout_us / 1000000, timeout_us % 1000000);

@@ -156,6 +156,11 @@ class AffmapService {
   Status RebuildOctree(MapState& state, int64_t after_scan_id);
   /// The merger's objects into the store and the read model; hold merge_mutex.
   Status PublishObjects(MapState& state);
+  /// Objects (their probabilities from their members') into the read model, and into the
+  /// store those whose members changed (all of them with rewrite_all); hold merge_mutex.
+  Status StoreObjects(MapState& state, std::vector<store::ObjectRecord> records, bool rewrite_all);
+  /// The objects' probabilities again after their segments were re-scored.
+  Status RescoreObjects(MapState& state);
   void RunTraining(int64_t job_id, TrainRequest request);
   void UpdateJob(store::JobRecord& job, const std::string& state, double progress,
                  const std::string& message);

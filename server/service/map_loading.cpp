@@ -30,7 +30,7 @@ OccupancyMapConfig OctreeConfigOf(const store::MapRecord& record, const ServiceC
 }
 
 ObjectSummary SummariseObject(const store::ObjectRecord& object,
-                              const std::vector<SegmentSummary>& segments_by_id) {
+                              const std::vector<SegmentSummary>& segments_by_id, EntropyForm form) {
   ObjectSummary summary;
   summary.id = object.id;
   summary.probabilities = object.probabilities;
@@ -43,11 +43,15 @@ ObjectSummary SummariseObject(const store::ObjectRecord& object,
   summary.bbox_max = {-inf, -inf, -inf};
   double weight = 0;
   std::array<double, 3> weighted{};
+  std::array<double, kNumLabels> weighted_probabilities{};
   for (int64_t member : summary.members) {
     auto it = std::lower_bound(segments_by_id.begin(), segments_by_id.end(), member,
                                [](const SegmentSummary& s, int64_t id) { return s.id < id; });
     if (it == segments_by_id.end() || it->id != member) continue;
     summary.scans.push_back(it->scan_id);
+    for (int l = 0; l < kNumLabels; ++l) {
+      weighted_probabilities[l] += it->probabilities[l] * double{it->num_points};
+    }
     for (int axis = 0; axis < 3; ++axis) {
       weighted[axis] += it->centroid[axis] * it->num_points;
       summary.bbox_min[axis] = std::min(summary.bbox_min[axis], it->bbox_min[axis]);
@@ -57,6 +61,10 @@ ObjectSummary SummariseObject(const store::ObjectRecord& object,
   }
   if (weight > 0) {
     for (int axis = 0; axis < 3; ++axis) summary.centroid[axis] = weighted[axis] / weight;
+    for (int l = 0; l < kNumLabels; ++l) {
+      summary.probabilities[l] = static_cast<float>(weighted_probabilities[l] / weight);
+    }
+    summary.entropy = LabelEntropy(summary.probabilities, form);
   }
   std::sort(summary.scans.begin(), summary.scans.end());
   summary.scans.erase(std::unique(summary.scans.begin(), summary.scans.end()), summary.scans.end());
@@ -111,7 +119,7 @@ Result<std::shared_ptr<MapState>> LoadMapState(const store::Store& store,
   if (!objects.ok()) return objects.status();
   std::vector<ObjectSummary> object_summaries;
   for (const auto& object : *objects) {
-    object_summaries.push_back(SummariseObject(object, *summaries));
+    object_summaries.push_back(SummariseObject(object, *summaries, config.entropy_form));
   }
   state->reads.AddSegments(std::move(summaries).value());
   state->reads.SetObjects(std::move(object_summaries));

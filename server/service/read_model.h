@@ -5,7 +5,9 @@
 #include <array>
 #include <cstdint>
 #include <optional>
-#include <shared_mutex>
+#include <functional>
+#include <memory>
+#include <mutex>
 #include <span>
 #include <vector>
 
@@ -77,9 +79,13 @@ struct CandidateAnswer {
   store::Vec3 centroid{};
 };
 
-/// The read model of one map. Thread-safe (readers share a lock; updates are short).
+/// The read model of one map. Readers take an immutable snapshot (a shared pointer copied under
+/// a tiny lock) and never wait for a writer; a writer copies the snapshot, changes the copy and
+/// publishes it, so a steady query load cannot starve uploads. Rankings without a robot pose are
+/// cached per snapshot, affordance and level.
 class MapReadModel {
  public:
+  MapReadModel();
   /// Adds segments (ids must be above every id held).
   void AddSegments(std::vector<SegmentSummary> segments);
   /// Drops a scan's segments.
@@ -108,10 +114,14 @@ class MapReadModel {
   size_t NumObjects() const;
 
  private:
-  SegmentSummary* FindLocked(int64_t id);
-  mutable std::shared_mutex mutex_;
-  std::vector<SegmentSummary> segments_;  ///< id ascending
-  std::vector<ObjectSummary> objects_;    ///< id ascending
+  struct Snapshot;
+  std::shared_ptr<const Snapshot> Current() const;
+  /// Copies the current snapshot, lets change() edit the copy, publishes it.
+  void Modify(const std::function<void(Snapshot&)>& change);
+
+  mutable std::mutex pointer_mutex_;  ///< guards data_ (the pointer only)
+  std::mutex writer_mutex_;           ///< one writer at a time
+  std::shared_ptr<const Snapshot> data_;
 };
 
 }  // namespace affmap

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <future>
 #include <limits>
+#include <map>
 
 #include "cloud_io/cloud_decode.h"
 #include "service/service_internal.h"
@@ -247,21 +248,56 @@ Status AffmapService::PublishObjects(MapState& state) {
   for (const MergedObject& object : state.merger->Objects()) {
     store::ObjectRecord record;
     record.map = state.record.name;
-    record.probabilities = object.probabilities;
-    record.entropy = object.entropy;
     record.num_points = object.num_points;
     for (const SegmentKey& key : object.members) record.member_segments.push_back(key.segment_id);
     record.id = *std::min_element(record.member_segments.begin(), record.member_segments.end());
     records.push_back(std::move(record));
   }
-  if (Status stored = store_->ReplaceObjects(state.record.name, records); !stored.ok()) {
-    return stored;
+  return StoreObjects(state, std::move(records), false);
+}
+
+Status AffmapService::StoreObjects(MapState& state, std::vector<store::ObjectRecord> records,
+                                   bool rewrite_all) {
+  int64_t total = 0;
+  std::map<int64_t, std::vector<int64_t>> previous;
+  for (const ObjectSummary& object : state.reads.Objects(INT32_MAX, 0, &total)) {
+    previous[object.id] = object.members;
   }
   const std::vector<SegmentSummary> segments = state.reads.AllSegments();
   std::vector<ObjectSummary> summaries;
-  for (const auto& record : records) summaries.push_back(internal::SummariseObject(record, segments));
+  std::vector<store::ObjectRecord> changed;
+  for (auto& record : records) {
+    std::sort(record.member_segments.begin(), record.member_segments.end());
+    summaries.push_back(internal::SummariseObject(record, segments, config_.entropy_form));
+    record.probabilities = summaries.back().probabilities;
+    record.entropy = summaries.back().entropy;
+    auto before = previous.find(record.id);
+    const bool same = before != previous.end() && before->second == record.member_segments;
+    if (before != previous.end()) previous.erase(before);
+    if (rewrite_all || !same) changed.push_back(record);
+  }
+  std::vector<int64_t> removed;
+  for (const auto& [id, members] : previous) removed.push_back(id);
+  if (Status stored = store_->UpdateObjects(state.record.name, changed, removed); !stored.ok()) {
+    return stored;
+  }
   state.reads.SetObjects(std::move(summaries));
   return Status::Ok();
+}
+
+Status AffmapService::RescoreObjects(MapState& state) {
+  std::lock_guard merge_lock(state.merge_mutex);
+  int64_t total = 0;
+  std::vector<store::ObjectRecord> records;
+  for (const ObjectSummary& object : state.reads.Objects(INT32_MAX, 0, &total)) {
+    store::ObjectRecord record;
+    record.id = object.id;
+    record.map = state.record.name;
+    record.num_points = object.num_points;
+    record.member_segments = object.members;
+    records.push_back(std::move(record));
+  }
+  return StoreObjects(state, std::move(records), true);
 }
 
 Status AffmapService::RebuildMerger(MapState& state, int64_t skip_scan_id) {

@@ -25,9 +25,10 @@ Result<Pose> PoseFromText(const std::string& text);
 /// Heading (rotation about z) of a pose, radians.
 double YawOf(const Pose& pose);
 
-/// An object's summary from the merge's result and its members' summaries.
+/// An object's summary from its members' summaries (sorted by id): its probabilities are their
+/// point-weighted mean (as in the merge), so they follow a re-scoring of the members.
 ObjectSummary SummariseObject(const store::ObjectRecord& object,
-                              const std::vector<SegmentSummary>& segments_by_id);
+                              const std::vector<SegmentSummary>& segments_by_id, EntropyForm form);
 
 /// The octree settings of a map.
 OccupancyMapConfig OctreeConfigOf(const store::MapRecord& record, const ServiceConfig& config);

@@ -211,7 +211,10 @@ Result<size_t> AffmapService::ActivateModel(int64_t id) {
   }
   if (Status updated = store_->UpdateScores(scores); !updated.ok()) return updated;
   if (Status set = store_->SetActiveModel(id); !set.ok()) return set;
-  for (const auto& state : maps_.All()) state->reads.SetScores(scores);
+  for (const auto& state : maps_.All()) {
+    state->reads.SetScores(scores);
+    if (Status objects = RescoreObjects(*state); !objects.ok()) return objects;
+  }
   runtime_->Activate(id, std::move(model).value());
   return scores.size();
 }

@@ -90,19 +90,53 @@ Status ReadMembers(Connection& connection, int64_t map_id, std::vector<ObjectRec
   }
 }
 
+/// Drops one object and clears its members' object_id.
+Status RemoveObject(Connection& connection, int64_t map_id, int64_t object_id) {
+  Result<Statement> clear_ids = connection.Prepare(
+      "UPDATE segments SET object_id = NULL WHERE map_id = ? AND object_id = ?");
+  if (!clear_ids.ok()) return clear_ids.status();
+  clear_ids->Bind(1, map_id).Bind(2, object_id);
+  if (Status status = clear_ids->Run(); !status.ok()) return status;
+  Result<Statement> remove = connection.Prepare("DELETE FROM objects WHERE map_id = ? AND id = ?");
+  if (!remove.ok()) return remove.status();
+  remove->Bind(1, map_id).Bind(2, object_id);
+  return remove->Run();
+}
+
+/// Inserts an object row and points its members at it.
+Status InsertObject(Connection& connection, int64_t map_id, const std::string& map,
+                    const ObjectRecord& object) {
+  ObjectRecord named = object;
+  named.map = map;
+  Status status = InsertObjectRow(connection, map_id, named);
+  for (size_t i = 0; status.ok() && i < object.member_segments.size(); ++i) {
+    status = AssignMember(connection, map_id, map, object.id, object.member_segments[i]);
+  }
+  return status;
+}
+
 }  // namespace
+
+Status WriteObjectChanges(Connection& connection, int64_t map_id, const std::string& map,
+                          const std::vector<ObjectRecord>& upserts,
+                          const std::vector<int64_t>& removed) {
+  for (int64_t id : removed) {
+    if (Status status = RemoveObject(connection, map_id, id); !status.ok()) return status;
+  }
+  for (const ObjectRecord& object : upserts) {
+    if (Status status = RemoveObject(connection, map_id, object.id); !status.ok()) return status;
+  }
+  for (const ObjectRecord& object : upserts) {
+    if (Status status = InsertObject(connection, map_id, map, object); !status.ok()) return status;
+  }
+  return Status::Ok();
+}
 
 Status WriteObjects(Connection& connection, int64_t map_id, const std::string& map,
                     const std::vector<ObjectRecord>& objects) {
   Status status = ClearObjects(connection, map_id);
-  for (const ObjectRecord& object : objects) {
-    if (!status.ok()) return status;
-    ObjectRecord named = object;
-    named.map = map;
-    status = InsertObjectRow(connection, map_id, named);
-    for (size_t i = 0; status.ok() && i < object.member_segments.size(); ++i) {
-      status = AssignMember(connection, map_id, map, object.id, object.member_segments[i]);
-    }
+  for (size_t i = 0; status.ok() && i < objects.size(); ++i) {
+    status = InsertObject(connection, map_id, map, objects[i]);
   }
   return status;
 }

@@ -15,6 +15,11 @@ namespace affmap::store::internal {
 /// by two objects or two objects with one id.
 Status WriteObjects(Connection& connection, int64_t map_id, const std::string& map,
                     const std::vector<ObjectRecord>& objects);
+/// Removes the objects `removed`, then replaces (or adds) the objects `upserts` with their
+/// members; other objects stay. Call in a write transaction; errors as WriteObjects.
+Status WriteObjectChanges(Connection& connection, int64_t map_id, const std::string& map,
+                          const std::vector<ObjectRecord>& upserts,
+                          const std::vector<int64_t>& removed);
 /// The objects of a map by id, members ascending.
 Result<std::vector<ObjectRecord>> ReadObjects(Connection& connection, int64_t map_id,
                                               const std::string& map);

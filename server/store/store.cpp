@@ -189,6 +189,15 @@ Status Store::ReplaceObjects(const std::string& map, const std::vector<ObjectRec
   });
 }
 
+Status Store::UpdateObjects(const std::string& map, const std::vector<ObjectRecord>& upserts,
+                           const std::vector<int64_t>& removed) {
+  return impl_->Write([&](Connection& c) {
+    Result<int64_t> map_id = internal::FindMapId(c, map);
+    if (!map_id.ok()) return map_id.status();
+    return internal::WriteObjectChanges(c, map_id.value(), map, upserts, removed);
+  });
+}
+
 Result<std::vector<ObjectRecord>> Store::ListObjects(const std::string& map) const {
   return impl_->Read([&](Connection& c) -> Result<std::vector<ObjectRecord>> {
     Result<int64_t> map_id = internal::FindMapId(c, map);

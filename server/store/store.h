@@ -186,6 +186,10 @@ class Store {
   /// by two objects or an object id given twice.
   Status ReplaceObjects(const std::string& map, const std::vector<ObjectRecord>& objects);
   /// The objects of a map by id, each with its member segments in ascending id.
+  /// In one transaction: drops the objects `removed`, replaces or adds `upserts` (their rows
+  /// and members); every other object of the map stays as it is.
+  Status UpdateObjects(const std::string& map, const std::vector<ObjectRecord>& upserts,
+                       const std::vector<int64_t>& removed);
   Result<std::vector<ObjectRecord>> ListObjects(const std::string& map) const;
 
   // Map octree snapshots.
