@@ -35,6 +35,27 @@ set(AFFMAP_SOURCE_DIR ${CMAKE_SOURCE_DIR})
 
 add_subdirectory(server)
 add_subdirectory(plugins)
+# The dashboard (web/), bundled with esbuild into build/web, where affmapd looks by default.
+option(AFFMAP_BUILD_WEB "Build the web dashboard into build/web (needs node and npm)" ON)
+find_program(AFFMAP_NPM npm)
+find_program(AFFMAP_NODE node)
+if(AFFMAP_BUILD_WEB AND AFFMAP_NPM AND AFFMAP_NODE)
+  set(AFFMAP_WEB_DIR ${CMAKE_BINARY_DIR}/web)
+  file(GLOB AFFMAP_WEB_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/web/src/*.js)
+  add_custom_command(
+    OUTPUT ${AFFMAP_WEB_DIR}/app.js
+    COMMAND sh ${CMAKE_SOURCE_DIR}/web/build.sh ${AFFMAP_WEB_DIR}
+    DEPENDS ${AFFMAP_WEB_SOURCES}
+            ${CMAKE_SOURCE_DIR}/web/index.html ${CMAKE_SOURCE_DIR}/web/style.css
+            ${CMAKE_SOURCE_DIR}/web/favicon.svg ${CMAKE_SOURCE_DIR}/web/build.sh
+            ${CMAKE_SOURCE_DIR}/web/package.json ${CMAKE_SOURCE_DIR}/web/package-lock.json
+    COMMENT "Bundling the web dashboard into ${AFFMAP_WEB_DIR}"
+    VERBATIM)
+  add_custom_target(affmap_web ALL DEPENDS ${AFFMAP_WEB_DIR}/app.js)
+elseif(AFFMAP_BUILD_WEB)
+  message(WARNING "node or npm not found: the web dashboard is not built")
+endif()
+
 if(EXISTS ${CMAKE_SOURCE_DIR}/examples/CMakeLists.txt)
   add_subdirectory(examples)
 endif()

@@ -9,7 +9,13 @@ packages=(
   libcpp-httplib-dev nlohmann-json3-dev libsqlite3-dev sqlite3
   libgtest-dev libgmock-dev libbenchmark-dev
   curl ca-certificates
+  chromium
 )
+# Node.js and npm bundle the dashboard and drive its browser tests; a machine that already has
+# them (e.g. from NodeSource, whose nodejs conflicts with Debian's npm) keeps its own.
+if ! command -v node >/dev/null 2>&1 || ! command -v npm >/dev/null 2>&1; then
+  packages+=(nodejs npm)
+fi
 
 if [ "$(id -u)" -eq 0 ]; then as_root=(); else as_root=(sudo); fi
 

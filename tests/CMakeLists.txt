@@ -4,6 +4,14 @@ include(GoogleTest)
 # Tests that read ../shared/data find it here; they skip with a message when it is absent.
 get_filename_component(AFFMAP_SHARED_DATA_DIR ${CMAKE_SOURCE_DIR}/../shared/data ABSOLUTE)
 
+# The dashboard's browser tests: headless Chromium driven by playwright-core (tests/web).
+if(TARGET affmap_web)
+  add_test(NAME web_dashboard COMMAND ${AFFMAP_NODE} ${CMAKE_SOURCE_DIR}/tests/web/run.mjs)
+  set_tests_properties(web_dashboard PROPERTIES
+    ENVIRONMENT "AFFMAPD_BIN=$<TARGET_FILE:affmapd>;CHROMIUM=/usr/bin/chromium;WEB_DIR=${CMAKE_BINARY_DIR}/web;AFFMAP_SHARED_DATA_DIR=${AFFMAP_SHARED_DATA_DIR};SCREENSHOT_DIR=${CMAKE_BINARY_DIR}/screenshots"
+    SKIP_RETURN_CODE 77 TIMEOUT 600 RUN_SERIAL TRUE LABELS browser)
+endif()
+
 # affmap_add_test(name SOURCES ... LIBS ...): one gtest binary, registered with CTest.
 function(affmap_add_test name)
   cmake_parse_arguments(TEST "" "" "SOURCES;LIBS" ${ARGN})
@@ -23,6 +31,8 @@ foreach(dir ${test_dirs})
     add_subdirectory(${dir})
   endif()
 endforeach()
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/integration/CMakeLists.txt)
-  add_subdirectory(integration)
-endif()
+foreach(suite integration reliability)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${suite}/CMakeLists.txt)
+    add_subdirectory(${suite})
+  endif()
+endforeach()

@@ -16,6 +16,11 @@ Status CheckMapName(const std::string& name) {
   return Status::Ok();
 }
 
+bool MapFromPath(const httplib::Request& req, httplib::Response& res, std::string* map) {
+  *map = req.matches[1];
+  return !Failed(res, CheckMapName(*map));
+}
+
 Status ValidateAgainst(const char* schema_name, const nlohmann::json& value) {
   return SchemaSet::Embedded().Validate(schema_name, value);
 }

@@ -11,6 +11,12 @@
 
 namespace affmap::api {
 
+/// The path prefix of every map route; its first match is the map name.
+inline const std::string kMapRoute = "/v1/maps/([^/]+)";
+
+/// The map name of a route's first match; false after writing a 400 when it is not valid.
+bool MapFromPath(const httplib::Request& req, httplib::Response& res, std::string* map);
+
 /// Ok when name is a valid map name (docs/server-api.md); else kInvalidArgument.
 Status CheckMapName(const std::string& name);
 /// The request body parsed as a JSON object, checked against a schema of schemas/ when

@@ -8,14 +8,6 @@
 namespace affmap::api {
 namespace {
 
-const std::string kMap = "/v1/maps/([^/]+)";
-
-/// The map name of a route's first match, or a written 400.
-bool MapFromPath(const httplib::Request& req, httplib::Response& res, std::string* map) {
-  *map = req.matches[1];
-  return !Failed(res, CheckMapName(*map));
-}
-
 /// The upload's parts: the cloud bytes and the meta JSON.
 Result<UploadRequest> ReadUpload(const httplib::Request& req, const std::string& map) {
   if (!req.is_multipart_form_data()) {
@@ -48,14 +40,14 @@ void ApiServer::RegisterMapRoutes() {
     for (const MapInfo& map : service_.ListMaps()) maps.push_back(MapJson(map));
     WriteJson(res, 200, nlohmann::json{{"maps", maps}}.dump());
   });
-  Route("GET", kMap, "map", Role::kRead, [this](const auto& req, auto& res) {
+  Route("GET", kMapRoute, "map", Role::kRead, [this](const auto& req, auto& res) {
     std::string map;
     if (!MapFromPath(req, res, &map) || Failed(res, CheckParams(req, {}))) return;
     auto info = service_.GetMap(map);
     if (Failed(res, info.status())) return;
     WriteJson(res, 200, MapJson(*info).dump());
   });
-  Route("PUT", kMap, "map", Role::kWrite, [this](const auto& req, auto& res) {
+  Route("PUT", kMapRoute, "map", Role::kWrite, [this](const auto& req, auto& res) {
     std::string map;
     if (!MapFromPath(req, res, &map)) return;
     auto body = req.body.empty() ? Result<nlohmann::json>(nlohmann::json::object())
@@ -72,7 +64,7 @@ void ApiServer::RegisterMapRoutes() {
 }
 
 void ApiServer::RegisterScanRoutes() {
-  Route("POST", kMap + "/scans", "scans", Role::kWrite, [this](const auto& req, auto& res) {
+  Route("POST", kMapRoute + "/scans", "scans", Role::kWrite, [this](const auto& req, auto& res) {
     std::string map;
     if (!MapFromPath(req, res, &map) || Failed(res, CheckParams(req, {}))) return;
     auto upload = ReadUpload(req, map);
@@ -82,7 +74,7 @@ void ApiServer::RegisterScanRoutes() {
     res.set_header("Location", "/v1/maps/" + map + "/scans/" + std::to_string(stored->id));
     WriteJson(res, 201, UploadJson(*stored).dump());
   });
-  Route("GET", kMap + "/scans", "scans", Role::kRead, [this](const auto& req, auto& res) {
+  Route("GET", kMapRoute + "/scans", "scans", Role::kRead, [this](const auto& req, auto& res) {
     std::string map;
     if (!MapFromPath(req, res, &map) || Failed(res, CheckParams(req, {"limit", "offset"}))) return;
     auto limit = IntParam(req, "limit", 100, 1, 1000);
@@ -95,7 +87,7 @@ void ApiServer::RegisterScanRoutes() {
     for (const auto& scan : *scans) items.push_back(ScanJson(scan));
     WriteJson(res, 200, PageJson("scans", items, total, *limit, *offset).dump());
   });
-  Route("GET", kMap + "/scans/([^/]+)", "scan", Role::kRead, [this](const auto& req, auto& res) {
+  Route("GET", kMapRoute + "/scans/([^/]+)", "scan", Role::kRead, [this](const auto& req, auto& res) {
     std::string map;
     if (!MapFromPath(req, res, &map) || Failed(res, CheckParams(req, {}))) return;
     auto id = PathId(req.matches[2], "scan");
@@ -104,14 +96,14 @@ void ApiServer::RegisterScanRoutes() {
     if (Failed(res, scan.status())) return;
     WriteJson(res, 200, ScanJson(*scan).dump());
   });
-  Route("DELETE", kMap + "/scans/([^/]+)", "scan", Role::kAdmin, [this](const auto& req, auto& res) {
+  Route("DELETE", kMapRoute + "/scans/([^/]+)", "scan", Role::kAdmin, [this](const auto& req, auto& res) {
     std::string map;
     if (!MapFromPath(req, res, &map) || Failed(res, CheckParams(req, {}))) return;
     auto id = PathId(req.matches[2], "scan");
     if (Failed(res, id.status()) || Failed(res, service_.DeleteScan(map, *id))) return;
     WriteJson(res, 200, nlohmann::json{{"deleted", *id}}.dump());
   });
-  Route("GET", kMap + "/scans/([^/]+)/segmentation", "scan_segmentation", Role::kRead,
+  Route("GET", kMapRoute + "/scans/([^/]+)/segmentation", "scan_segmentation", Role::kRead,
         [this](const auto& req, auto& res) {
           std::string map;
           if (!MapFromPath(req, res, &map) || Failed(res, CheckParams(req, {}))) return;
@@ -133,7 +125,7 @@ void ApiServer::RegisterScanRoutes() {
                                    {"point_segment", scan->point_segment}}
                         .dump());
         });
-  Route("GET", kMap + "/scans/([^/]+)/cloud", "scan_cloud", Role::kRead,
+  Route("GET", kMapRoute + "/scans/([^/]+)/cloud", "scan_cloud", Role::kRead,
         [this](const auto& req, auto& res) {
           std::string map;
           if (!MapFromPath(req, res, &map) || Failed(res, CheckParams(req, {"max_points"}))) return;

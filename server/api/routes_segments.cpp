@@ -12,13 +12,6 @@
 namespace affmap::api {
 namespace {
 
-const std::string kMap = "/v1/maps/([^/]+)";
-
-bool MapFromPath(const httplib::Request& req, httplib::Response& res, std::string* map) {
-  *map = req.matches[1];
-  return !Failed(res, CheckMapName(*map));
-}
-
 Result<int> AffordanceParam(const httplib::Request& req, bool required) {
   auto name = TextParam(req, "affordance");
   if (!name) {
@@ -106,7 +99,7 @@ Result<store::LabelRecord> LabelsOf(const nlohmann::json& body) {
 }  // namespace
 
 void ApiServer::RegisterSegmentRoutes() {
-  Route("GET", kMap + "/segments", "segments", Role::kRead, [this](const auto& req, auto& res) {
+  Route("GET", kMapRoute + "/segments", "segments", Role::kRead, [this](const auto& req, auto& res) {
     std::string map;
     if (!MapFromPath(req, res, &map)) return;
     auto filter = SegmentFilterOf(req);
@@ -118,7 +111,7 @@ void ApiServer::RegisterSegmentRoutes() {
     for (const auto& s : *segments) items.push_back(SegmentJson(s));
     WriteJson(res, 200, PageJson("segments", items, total, filter->limit, filter->offset).dump());
   });
-  Route("GET", kMap + "/segments/([^/]+)", "segment", Role::kRead, [this](const auto& req, auto& res) {
+  Route("GET", kMapRoute + "/segments/([^/]+)", "segment", Role::kRead, [this](const auto& req, auto& res) {
     std::string map;
     if (!MapFromPath(req, res, &map) || Failed(res, CheckParams(req, {}))) return;
     auto id = PathId(req.matches[2], "segment");
@@ -130,7 +123,7 @@ void ApiServer::RegisterSegmentRoutes() {
     for (const auto& [name, value] : detail->features) json["features"][name] = value;
     WriteJson(res, 200, json.dump());
   });
-  Route("PUT", kMap + "/segments/([^/]+)/labels", "segment_labels", Role::kWrite,
+  Route("PUT", kMapRoute + "/segments/([^/]+)/labels", "segment_labels", Role::kWrite,
         [this](const auto& req, auto& res) {
           std::string map;
           if (!MapFromPath(req, res, &map) || Failed(res, CheckParams(req, {}))) return;
@@ -147,7 +140,7 @@ void ApiServer::RegisterSegmentRoutes() {
           if (Failed(res, updated.status())) return;
           WriteJson(res, 200, nlohmann::json{{"updated", *updated}, {"labels", LabelsJson(*labels)}}.dump());
         });
-  Route("GET", kMap + "/candidates", "candidates", Role::kRead, [this](const auto& req, auto& res) {
+  Route("GET", kMapRoute + "/candidates", "candidates", Role::kRead, [this](const auto& req, auto& res) {
     std::string map;
     if (!MapFromPath(req, res, &map)) return;
     auto query = CandidateQueryOf(req);
@@ -172,7 +165,7 @@ void ApiServer::RegisterSegmentRoutes() {
                              {"robot_pose", pose}, {"candidates", items}}
                   .dump());
   });
-  Route("GET", kMap + "/objects", "objects", Role::kRead, [this](const auto& req, auto& res) {
+  Route("GET", kMapRoute + "/objects", "objects", Role::kRead, [this](const auto& req, auto& res) {
     std::string map;
     if (!MapFromPath(req, res, &map) || Failed(res, CheckParams(req, {"limit", "offset"}))) return;
     auto limit = IntParam(req, "limit", 100, 1, 1000);
@@ -185,7 +178,7 @@ void ApiServer::RegisterSegmentRoutes() {
     for (const auto& o : *objects) items.push_back(ObjectJson(o));
     WriteJson(res, 200, PageJson("objects", items, total, *limit, *offset).dump());
   });
-  Route("GET", kMap + "/objects/([^/]+)", "object", Role::kRead, [this](const auto& req, auto& res) {
+  Route("GET", kMapRoute + "/objects/([^/]+)", "object", Role::kRead, [this](const auto& req, auto& res) {
     std::string map;
     if (!MapFromPath(req, res, &map) || Failed(res, CheckParams(req, {}))) return;
     auto id = PathId(req.matches[2], "object");
@@ -194,14 +187,14 @@ void ApiServer::RegisterSegmentRoutes() {
     if (Failed(res, object.status())) return;
     WriteJson(res, 200, ObjectJson(*object).dump());
   });
-  Route("GET", kMap + "/tree", "tree", Role::kRead, [this](const auto& req, auto& res) {
+  Route("GET", kMapRoute + "/tree", "tree", Role::kRead, [this](const auto& req, auto& res) {
     std::string map;
     if (!MapFromPath(req, res, &map) || Failed(res, CheckParams(req, {}))) return;
     auto tree = service_.Tree(map);
     if (Failed(res, tree.status())) return;
     WriteJson(res, 200, tree->dump());
   });
-  Route("GET", kMap + "/octomap", "octomap", Role::kRead, [this](const auto& req, auto& res) {
+  Route("GET", kMapRoute + "/octomap", "octomap", Role::kRead, [this](const auto& req, auto& res) {
     std::string map;
     if (!MapFromPath(req, res, &map) || Failed(res, CheckParams(req, {}))) return;
     auto bt = service_.OctomapBinary(map);
@@ -210,7 +203,7 @@ void ApiServer::RegisterSegmentRoutes() {
     res.set_header("Content-Disposition", "attachment; filename=\"" + map + ".bt\"");
     res.set_content(std::move(bt).value(), "application/octet-stream");
   });
-  Route("GET", kMap + "/occupancy", "occupancy", Role::kRead, [this](const auto& req, auto& res) {
+  Route("GET", kMapRoute + "/occupancy", "occupancy", Role::kRead, [this](const auto& req, auto& res) {
     std::string map;
     if (!MapFromPath(req, res, &map) || Failed(res, CheckParams(req, {"x", "y", "z"}))) return;
     auto x = NumberParam(req, "x", -1e4, 1e4);
@@ -235,7 +228,7 @@ void ApiServer::RegisterSegmentRoutes() {
                              {"resolution_m", resolution.ok() ? *resolution : 0.0}}
                   .dump());
   });
-  Route("GET", kMap + "/voxels", "voxels", Role::kRead, [this](const auto& req, auto& res) {
+  Route("GET", kMapRoute + "/voxels", "voxels", Role::kRead, [this](const auto& req, auto& res) {
     std::string map;
     if (!MapFromPath(req, res, &map) || Failed(res, CheckParams(req, {"limit"}))) return;
     auto limit = IntParam(req, "limit", 100000, 1, 1000000);

@@ -135,7 +135,11 @@ class AffmapService {
 
  private:
   AffmapService() = default;
-  static constexpr int kScansPerOctreeSnapshot = 20;
+  /// An octree snapshot is written after at least this many scans, and at least one scan per
+  /// kOctreeBytesPerSnapshotScan bytes of tree, so that its cost per scan stays bounded as the
+  /// map grows (a crash replays the scans since the last snapshot).
+  static constexpr int kMinScansPerOctreeSnapshot = 20;
+  static constexpr size_t kOctreeBytesPerSnapshotScan = 2u << 20;
   Status LoadInitialModel();
   Status LoadMaps();
   Result<std::shared_ptr<MapState>> MapOrError(const std::string& map) const;
