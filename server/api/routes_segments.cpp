@@ -96,6 +96,24 @@ Result<store::LabelRecord> LabelsOf(const nlohmann::json& body) {
   return labels;
 }
 
+/// split=any (a split is kept when a child has lower entropy than its parent, the Fig. 6
+/// caption; default) or every (when both have), max_depth (default 8), min_node_size (2).
+Result<KMeansTreeOptions> TreeOptionsOf(const httplib::Request& req) {
+  KMeansTreeOptions options;
+  const std::string split = TextParam(req, "split").value_or("any");
+  if (split != "any" && split != "every") {
+    return Status(ErrorCode::kInvalidArgument, "split must be any or every");
+  }
+  options.split_rule = split == "any" ? SplitRule::kAnyChildLower : SplitRule::kEveryChildLower;
+  auto depth = IntParam(req, "max_depth", 8, 0, 32);
+  auto size = IntParam(req, "min_node_size", 2, 2, 1'000'000);
+  if (!depth.ok()) return depth.status();
+  if (!size.ok()) return size.status();
+  options.max_depth = static_cast<int>(*depth);
+  options.min_node_size = static_cast<int>(*size);
+  return options;
+}
+
 }  // namespace
 
 void ApiServer::RegisterSegmentRoutes() {
@@ -189,8 +207,13 @@ void ApiServer::RegisterSegmentRoutes() {
   });
   Route("GET", kMapRoute + "/tree", "tree", Role::kRead, [this](const auto& req, auto& res) {
     std::string map;
-    if (!MapFromPath(req, res, &map) || Failed(res, CheckParams(req, {}))) return;
-    auto tree = service_.Tree(map);
+    if (!MapFromPath(req, res, &map) ||
+        Failed(res, CheckParams(req, {"split", "max_depth", "min_node_size"}))) {
+      return;
+    }
+    auto options = TreeOptionsOf(req);
+    if (Failed(res, options.status())) return;
+    auto tree = service_.Tree(map, *options);
     if (Failed(res, tree.status())) return;
     WriteJson(res, 200, tree->dump());
   });

@@ -13,6 +13,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "grouping/kmeans_tree.h"
 #include "service/map_state.h"
 #include "service/pipeline_runtime.h"
 #include "service/service_config.h"
@@ -100,8 +101,9 @@ class AffmapService {
   Result<std::vector<ObjectSummary>> Objects(const std::string& map, int limit, int offset,
                                              int64_t* total) const;
   Result<ObjectSummary> Object(const std::string& map, int64_t id) const;
-  /// The Algorithm 1 tree over the map's segments (the API's JSON).
-  Result<nlohmann::json> Tree(const std::string& map) const;
+  /// The Algorithm 1 tree over the map's segments (the API's JSON), with the given split rule,
+  /// depth limit and smallest node that is split (the entropy form is the service's).
+  Result<nlohmann::json> Tree(const std::string& map, const KMeansTreeOptions& options) const;
 
   Result<std::string> OctomapBinary(const std::string& map) const;
   Result<OccupancyAnswer> Occupancy(const std::string& map, const Eigen::Vector3f& point) const;

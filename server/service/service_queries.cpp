@@ -161,7 +161,8 @@ Result<ObjectSummary> AffmapService::Object(const std::string& map, int64_t id) 
   return *object;
 }
 
-Result<nlohmann::json> AffmapService::Tree(const std::string& map) const {
+Result<nlohmann::json> AffmapService::Tree(const std::string& map,
+                                           const KMeansTreeOptions& tree_options) const {
   auto state = MapOrError(map);
   if (!state.ok()) return state.status();
   std::vector<LabelProbabilities> labels;
@@ -170,7 +171,7 @@ Result<nlohmann::json> AffmapService::Tree(const std::string& map) const {
     labels.push_back(s.probabilities);
     members.push_back(s.id);
   }
-  KMeansTreeOptions options = runtime_->options().tree;
+  KMeansTreeOptions options = tree_options;
   options.entropy_form = config_.entropy_form;
   auto tree = BuildKMeansTree(labels, members, options);
   if (!tree.ok()) return tree.status();

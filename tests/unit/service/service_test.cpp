@@ -104,7 +104,7 @@ TEST_F(ServiceTest, UploadsAreStoredQueriedMergedAndSurviveARestart) {
     ASSERT_TRUE(relabelled->summary.labels.has_value());
     EXPECT_EQ(relabelled->summary.labels->by, "tester");
 
-    auto tree = service->Tree("lab");
+    auto tree = service->Tree("lab", KMeansTreeOptions{});
     ASSERT_TRUE(tree.ok());
     EXPECT_FALSE((*tree)["nodes"].empty());
     auto occupancy_binary = service->OctomapBinary("lab");
