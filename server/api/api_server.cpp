@@ -49,7 +49,7 @@ ApiServer::ApiServer(AffmapService& service, ApiConfig config)
   const auto timeout_us = static_cast<time_t>(config_.request_timeout_s * 1e6);
   http_->set_read_timeout(timeout_us / 1000000, timeout_us % 1000000);
   http_->set_write_timeout(timeout_us / 1000000, timeout_us % 1000000);
-  http_->set_keep_alive_timeout(5);
+  http_->set_keep_alive_timeout(10);
   http_->set_payload_max_length(config_.max_body_bytes);
   SetUpGuards();
   RegisterMapRoutes();

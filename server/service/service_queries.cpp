@@ -125,9 +125,16 @@ Result<std::vector<int64_t>> AffmapService::PutLabels(const std::string& map, in
     return Status(ErrorCode::kNotFound,
                   "segment " + std::to_string(segment_id) + " not found in map '" + map + "'");
   }
+  // Under the map's lock, so that a scan deleted meanwhile cannot take members from under us.
+  std::lock_guard merge_lock((*state)->merge_mutex);
   std::vector<int64_t> ids = {segment_id};
   if (whole_object && segment->object_id != 0) {
     if (auto object = (*state)->reads.Object(segment->object_id)) ids = object->members;
+  }
+  std::erase_if(ids, [&](int64_t id) { return !(*state)->reads.Segment(id).has_value(); });
+  if (ids.empty()) {
+    return Status(ErrorCode::kNotFound,
+                  "segment " + std::to_string(segment_id) + " not found in map '" + map + "'");
   }
   if (Status stored = store_->PutLabels(map, ids, labels); !stored.ok()) return stored;
   (*state)->reads.SetLabels(ids, labels);

@@ -73,7 +73,7 @@ std::string ErrorCodeForStatus(int status) {
     case 409:
       return "conflict";
     case 411:
-      return "bad_request";
+      return "length_required";
     case 413:
       return "payload_too_large";
     case 415:
