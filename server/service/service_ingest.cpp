@@ -217,9 +217,11 @@ void AffmapService::InsertIntoOctree(MapState& state, int64_t scan_id,
   std::lock_guard lock(state.octree_mutex);
   state.octree_pending.erase(scan_id);
   state.octree_last_scan_id = std::max(state.octree_last_scan_id, scan_id);
+  // MemoryBytes walks the whole tree: ask only every kMinScansPerOctreeSnapshot scans.
+  if (++state.scans_since_octree_save % kMinScansPerOctreeSnapshot != 0) return;
   const size_t due = std::max<size_t>(kMinScansPerOctreeSnapshot,
                                       state.Octree()->MemoryBytes() / kOctreeBytesPerSnapshotScan);
-  if (static_cast<size_t>(++state.scans_since_octree_save) >= due) SaveOctreeLocked(state);
+  if (static_cast<size_t>(state.scans_since_octree_save) >= due) SaveOctreeLocked(state);
 }
 
 void AffmapService::SaveOctreeLocked(MapState& state) {
