@@ -21,7 +21,8 @@ set(AFFMAP_PLUGIN_OUTPUT_DIR ${CMAKE_BINARY_DIR}/plugins)
 
 add_compile_options(-Wall -Wextra -Wno-unused-parameter)
 if(AFFMAP_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined
+                      -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
@@ -54,6 +55,12 @@ if(AFFMAP_BUILD_WEB AND AFFMAP_NPM AND AFFMAP_NODE)
   add_custom_target(affmap_web ALL DEPENDS ${AFFMAP_WEB_DIR}/app.js)
 elseif(AFFMAP_BUILD_WEB)
   message(WARNING "node or npm not found: the web dashboard is not built")
+endif()
+
+# libFuzzer targets of every parser (clang only; deploy/run-fuzz.sh builds and runs them).
+option(AFFMAP_FUZZ "Build the libFuzzer targets in tests/fuzz (clang only)" OFF)
+if(AFFMAP_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()
 
 if(EXISTS ${CMAKE_SOURCE_DIR}/examples/CMakeLists.txt)

@@ -1,5 +1,6 @@
 #include "map/occupancy_map.h"
 
+#include <bit>
 #include <cmath>
 #include <exception>
 #include <mutex>
@@ -156,6 +157,31 @@ std::string OccupancyMap::WriteBinary() const {
 
 namespace {
 constexpr std::string_view kSnapshotMagic = "affmap-octree 1 ";
+/// OctoMap's full node data: per node its float log-odds and one byte of child bits, then its
+/// children depth first.
+constexpr size_t kSnapshotNodeBytes = sizeof(float) + 1;
+constexpr int kMaxTreeDepth = 16;
+constexpr size_t kMaxSnapshotNodes = 64u << 20;
+
+/// Walks the node data without recursion before OctoMap's reader (which recurses without a
+/// limit and reads past the end) sees them: exactly num_nodes nodes, none below the leaf level,
+/// no bytes left over.
+Status CheckSnapshotData(std::string_view data, size_t num_nodes) {
+  const Status bad(ErrorCode::kInvalidArgument, "octree snapshot: the node data do not parse");
+  if (num_nodes > kMaxSnapshotNodes || data.size() != num_nodes * kSnapshotNodeBytes) return bad;
+  std::vector<int> children_left;  // per open depth: children still to read
+  for (size_t node = 0; node < num_nodes; ++node) {
+    while (!children_left.empty() && children_left.back() == 0) children_left.pop_back();
+    if (node > 0 && children_left.empty()) return bad;  // a second root
+    if (!children_left.empty()) --children_left.back();
+    const auto bits = static_cast<unsigned char>(data[node * kSnapshotNodeBytes + sizeof(float)]);
+    const int children = std::popcount(static_cast<unsigned>(bits));
+    if (children > 0 && static_cast<int>(children_left.size()) >= kMaxTreeDepth) return bad;
+    children_left.push_back(children);
+  }
+  while (!children_left.empty() && children_left.back() == 0) children_left.pop_back();
+  return children_left.empty() ? Status::Ok() : bad;
+}
 }  // namespace
 
 std::string OccupancyMap::WriteSnapshot() const {
@@ -177,13 +203,17 @@ Result<std::unique_ptr<OccupancyMap>> OccupancyMap::FromSnapshot(const Occupancy
       snapshot.size() > 8 * map_internal::kMaxBtBytes) {
     return MapResult(ErrorCode::kInvalidArgument, "octree snapshot: not an affmap-octree 1 file");
   }
-  std::istringstream header{std::string(snapshot.substr(kSnapshotMagic.size(), newline))};
+  std::istringstream header{
+      std::string(snapshot.substr(kSnapshotMagic.size(), newline - kSnapshotMagic.size()))};
   double resolution_m = 0;
   size_t num_nodes = 0;
   if (!(header >> resolution_m >> num_nodes) ||
       std::fabs(resolution_m - config.resolution_m) > 1e-9 * config.resolution_m) {
     return MapResult(ErrorCode::kInvalidArgument,
                      "octree snapshot: bad header or a resolution other than the map's");
+  }
+  if (Status checked = CheckSnapshotData(snapshot.substr(newline + 1), num_nodes); !checked.ok()) {
+    return checked;
   }
   try {
     auto impl = std::make_unique<Impl>(config);

@@ -1,5 +1,7 @@
 #include "plugin_host/descriptor_check.h"
 
+#include <cstring>
+
 namespace affmap::plugin_host_detail {
 
 namespace {
@@ -36,14 +38,22 @@ bool AbiSupported(const affmap_plugin_descriptor& descriptor) {
   return descriptor.abi_major == AFFMAP_ABI_MAJOR && descriptor.abi_minor <= AFFMAP_ABI_MINOR;
 }
 
-std::string KindName(affmap_plugin_kind kind) {
-  switch (kind) {
+uint32_t RawKind(const affmap_plugin_descriptor& descriptor) {
+  static_assert(sizeof(descriptor.kind) == sizeof(uint32_t));
+  uint32_t raw = 0;
+  std::memcpy(&raw, &descriptor.kind, sizeof(raw));
+  return raw;
+}
+
+std::string KindName(const affmap_plugin_descriptor& descriptor) {
+  switch (RawKind(descriptor)) {
     case AFFMAP_PLUGIN_FEATURES:
       return "features";
     case AFFMAP_PLUGIN_CLASSIFIER:
       return "classifier";
+    default:
+      return "";
   }
-  return "";
 }
 
 std::string AbiText(const affmap_plugin_descriptor& descriptor) {
@@ -53,8 +63,8 @@ std::string AbiText(const affmap_plugin_descriptor& descriptor) {
 std::string CheckDescriptor(const affmap_plugin_descriptor& descriptor) {
   std::string error = CheckAbi(descriptor);
   if (!error.empty()) return error;
-  if (KindName(descriptor.kind).empty()) {
-    return "unknown plugin kind " + std::to_string(static_cast<int>(descriptor.kind));
+  if (KindName(descriptor).empty()) {
+    return "unknown plugin kind " + std::to_string(RawKind(descriptor));
   }
   if (Empty(descriptor.name)) return "the descriptor has no name";
   if (Empty(descriptor.version)) return "the descriptor has no version";

@@ -8,7 +8,10 @@
 namespace affmap::plugin_host_detail {
 
 /// "features" or "classifier" for a known kind, "" otherwise.
-std::string KindName(affmap_plugin_kind kind);
+std::string KindName(const affmap_plugin_descriptor& descriptor);
+/// The descriptor's kind as its raw 32-bit value: a plugin may have written any number there,
+/// and loading such a value as the enum would be undefined behaviour.
+uint32_t RawKind(const affmap_plugin_descriptor& descriptor);
 
 /// "major.minor" of the ABI the descriptor declares.
 std::string AbiText(const affmap_plugin_descriptor& descriptor);

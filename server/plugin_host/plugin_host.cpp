@@ -65,7 +65,7 @@ std::string InspectDescriptor(const affmap_plugin_descriptor& descriptor,
   }
   // What the descriptor says replaces the manifest's guesses, where it says something.
   if (descriptor.name != nullptr && descriptor.name[0] != '\0') info->name = descriptor.name;
-  std::string kind = plugin_host_detail::KindName(descriptor.kind);
+  std::string kind = plugin_host_detail::KindName(descriptor);
   if (!kind.empty()) info->kind = kind;
   if (descriptor.version != nullptr && descriptor.version[0] != '\0') {
     info->version = descriptor.version;

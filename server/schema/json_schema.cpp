@@ -43,7 +43,8 @@ Result<SchemaSet> SchemaSet::FromTexts(
     const std::vector<std::pair<std::string, std::string>>& texts) {
   SchemaSet set;
   for (const auto& [name, text] : texts) {
-    auto same_name = [&name](const auto& entry) { return entry.first == name; };
+    const std::string& key = name;  // clang before 16 cannot capture a structured binding
+    auto same_name = [&key](const auto& entry) { return entry.first == key; };
     if (std::any_of(set.schemas_.begin(), set.schemas_.end(), same_name)) {
       return Status(ErrorCode::kInvalidArgument, name + ": the name repeats");
     }

@@ -46,5 +46,15 @@ TEST(Snapshot, RefusesOtherBytesAndOtherResolutions) {
   EXPECT_TRUE(OccupancyMap::FromSnapshot({}, empty->WriteSnapshot()).ok());
 }
 
+TEST(Snapshot, RefusesNodeDataThatWouldRecurseTooDeepOrRunPastTheEnd) {
+  // 60,000 nodes each with one child: OctoMap's reader would recurse 60,000 deep.
+  std::string chain = "affmap-octree 1 0.05 60000\n";
+  for (int i = 0; i < 60000; ++i) chain += std::string("\x00\x00\x00\x3f\x01", 5);
+  EXPECT_EQ(OccupancyMap::FromSnapshot({}, chain).status().code(), ErrorCode::kInvalidArgument);
+  // A root promising eight children that are not there.
+  const std::string promise = "affmap-octree 1 0.05 1\n" + std::string("\x00\x00\x00\x3f\xff", 5);
+  EXPECT_EQ(OccupancyMap::FromSnapshot({}, promise).status().code(), ErrorCode::kInvalidArgument);
+}
+
 }  // namespace
 }  // namespace affmap
