@@ -2,6 +2,7 @@
 
 #include <cstdio>
 #include <regex>
+#include <sys/socket.h>
 
 #include <httplib.h>
 
@@ -42,9 +43,12 @@ ApiServer::ApiServer(AffmapService& service, ApiConfig config)
   http_->set_tcp_nodelay(true);
   // The library's default also sets SO_REUSEPORT, which lets a second server bind the same
   // port and take half of its connections: allow only quick restarts.
-  http_->set_socket_options([](socket_t sock) {
+  // The callback sees only the listening socket; it is kept so that Bind can widen the
+  // library's fixed accept backlog of 5, which drops connections under a fleet's bursts.
+  http_->set_socket_options([this](socket_t sock) {
     int yes = 1;
     setsockopt(sock, SOL_SOCKET, SO_REUSEADDR, reinterpret_cast<const void*>(&yes), sizeof(yes));
+    listen_socket_ = sock;
   });
   const auto timeout_us = static_cast<time_t>(config_.request_timeout_s * 1e6);
   http_->set_read_timeout(timeout_us / 1000000, timeout_us % 1000000);
@@ -164,7 +168,7 @@ Status ApiServer::Bind(const std::string& host, int port) {
   if (port == 0) {
     port_ = http_->bind_to_any_port(host);
     if (port_ <= 0) return Status(ErrorCode::kInvalidValue, "cannot bind " + host + " to a free port");
-    return Status::Ok();
+    return WidenBacklog();
   }
   if (!http_->bind_to_port(host, port)) {
     return Status(ErrorCode::kInvalidValue,
@@ -172,6 +176,15 @@ Status ApiServer::Bind(const std::string& host, int port) {
                       " (in use, or not an address of this machine)");
   }
   port_ = port;
+  return WidenBacklog();
+}
+
+Status ApiServer::WidenBacklog() {
+  // listen() on a listening socket only changes its backlog (the kernel caps it at somaxconn).
+  if (listen_socket_ < 0 || ::listen(listen_socket_, config_.listen_backlog) != 0) {
+    return Status(ErrorCode::kInvalidValue, "cannot set the accept backlog to " +
+                                                std::to_string(config_.listen_backlog));
+  }
   return Status::Ok();
 }
 

@@ -46,6 +46,8 @@ class ApiServer {
   void RegisterModelRoutes();
   void RegisterServiceRoutes();
   void SetUpGuards();
+  /// Raises the bound socket's accept backlog to config_.listen_backlog.
+  Status WidenBacklog();
   /// Ok, or writes 401/403 and returns false.
   bool Authorize(const httplib::Request& req, httplib::Response& res, Role needed,
                  std::string* who) const;
@@ -59,6 +61,7 @@ class ApiServer {
   Metrics metrics_;
   std::vector<std::pair<std::string, std::regex>> patterns_;
   int port_ = 0;
+  int listen_socket_ = -1;  ///< the bound socket, seen by the socket-options callback
   std::chrono::steady_clock::time_point started_ = std::chrono::steady_clock::now();
 };
 

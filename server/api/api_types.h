@@ -24,6 +24,7 @@ struct ApiConfig {
   size_t max_header_bytes = 16u << 10;   ///< all header lines together
   size_t max_headers = 64;               ///< header lines
   double request_timeout_s = 30;         ///< read and write timeouts per request
+  int listen_backlog = 1024;             ///< pending connections the kernel queues for accept
   int http_threads = 32;                 ///< request threads (each keep-alive connection holds one)
   std::string web_dir;                   ///< the dashboard's files ("" none)
 };

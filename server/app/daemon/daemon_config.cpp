@@ -19,6 +19,7 @@ Status ApplyLimits(const json& limits, DaemonConfig& config) {
   config.api.max_header_bytes = limits.value("max_header_bytes", config.api.max_header_bytes);
   config.api.request_timeout_s = limits.value("request_timeout_s", config.api.request_timeout_s);
   config.api.http_threads = limits.value("http_threads", config.api.http_threads);
+  config.api.listen_backlog = limits.value("listen_backlog", config.api.listen_backlog);
   config.service.decode.max_points =
       limits.value("max_points_per_scan", config.service.decode.max_points);
   config.service.decode.max_bytes = config.api.max_body_bytes;
