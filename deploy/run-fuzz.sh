@@ -2,10 +2,11 @@
 # Fuzzes every parser with libFuzzer (clang from Debian): PCD, PLY, LZF, the upload meta JSON,
 # the query parameters / request guards, and the octree readers (.bt and snapshots).
 # Usage: deploy/run-fuzz.sh [SECONDS_PER_TARGET] (60).
-# Builds build-fuzz/ (clang, -DAFFMAP_FUZZ=ON, no tests, no benchmarks, no PCL code), seeds a
+# Builds the fuzzers in build-san/ (clang, ASan + UBSan, deploy/clang-sanitizer-build.sh; the
+# folder deploy/run-sanitizers.sh uses, so that CI compiles the libraries once), seeds a
 # temporary corpus from tests/fuzz/seeds/ (committed, incl. every past crash) and ../shared/data,
 # runs each target for the given time and fails on any crash, leak, timeout or out-of-memory.
-# Environment: AFFMAP_FUZZ_BUILD_DIR (build-fuzz), AFFMAP_JOBS (2), AFFMAP_SHARED_DATA_DIR
+# Environment: AFFMAP_FUZZ_BUILD_DIR (build-san), AFFMAP_JOBS (2), AFFMAP_SHARED_DATA_DIR
 # (../shared/data), AFFMAP_FUZZ_CORPUS_DIR (kept corpus; default: a temporary folder),
 # AFFMAP_FUZZ_TARGETS (space-separated subset).
 set -euo pipefail
@@ -13,35 +14,16 @@ cd "$(dirname "$0")/.."
 repo=$(pwd)
 seconds=${1:-60}
 [[ "$seconds" =~ ^[0-9]+$ ]] || { echo "usage: $0 [SECONDS_PER_TARGET]" >&2; exit 2; }
-build_dir=${AFFMAP_FUZZ_BUILD_DIR:-build-fuzz}
+build_dir=${AFFMAP_FUZZ_BUILD_DIR:-build-san}
 shared=${AFFMAP_SHARED_DATA_DIR:-$repo/../shared/data}
 targets=(${AFFMAP_FUZZ_TARGETS:-fuzz_pcd fuzz_ply fuzz_lzf fuzz_scan_meta fuzz_query_params fuzz_octree})
 
-# --- clang with libFuzzer (clang-14 only recommends the runtime, libclang-rt-14-dev) ---
-fuzzer_links() {
-  local probe
-  probe=$(mktemp -d)
-  printf '%s\n' '#include <cstddef>' '#include <cstdint>' \
-    'extern "C" int LLVMFuzzerTestOneInput(const uint8_t*, size_t) { return 0; }' >"$probe/p.cpp"
-  clang++ -fsanitize=fuzzer,address,undefined "$probe/p.cpp" -o "$probe/p" >/dev/null 2>&1
-  local ok=$?
-  rm -rf "$probe"
-  return $ok
-}
-if ! command -v clang++ >/dev/null 2>&1 || ! fuzzer_links; then
-  if [ "$(id -u)" -eq 0 ]; then as_root=(); else as_root=(sudo); fi
-  echo "run-fuzz: installing clang and libclang-rt-dev" >&2
-  export DEBIAN_FRONTEND=noninteractive
-  "${as_root[@]}" apt-get update -q
-  "${as_root[@]}" apt-get install -y -q --no-install-recommends clang libclang-rt-dev
-  fuzzer_links || { echo "run-fuzz: clang++ -fsanitize=fuzzer does not link" >&2; exit 1; }
-fi
-
 # --- build ---
+bash deploy/install-deps.sh
+source deploy/clang-sanitizer-build.sh
+ensure_clang_sanitizers
 start_build=$(date +%s)
-cmake -S . -B "$build_dir" -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ \
-  -DCMAKE_BUILD_TYPE=RelWithDebInfo -DAFFMAP_FUZZ=ON -DAFFMAP_BUILD_TESTS=OFF \
-  -DAFFMAP_BUILD_BENCH=OFF >/dev/null
+configure_clang_sanitizer_build "$build_dir"
 cmake --build "$build_dir" -j"${AFFMAP_JOBS:-2}" --target affmap_fuzzers >/dev/null
 echo "run-fuzz: built in $(($(date +%s) - start_build)) s" >&2
 bin=$build_dir/fuzz

@@ -3,11 +3,14 @@
 // object_hypotheses.h) and copied to every segment of the object. Labels belong to objects, and
 // so does what decides them: what rests on it, what stands next to it, how big the whole is.
 // Features (base frame, metres): role_floor, role_wall (0/1); object_log_segments,
-// object_log_cells; object_z_min, object_z_max, object_height; footprint_long, footprint_short;
-// object_on_floor (z_min under 0.05); object_supporters, object_load (counts); lift_log_hits;
-// push_log_hits_<dir>, push_free_<dir> (first blocked shift, clearance + voxel when free),
-// push_log_hits_above_<dir> for front, left, back, right; part_min_width, part_log_thin; and
-// rule_<label>: the spec's six rules applied to this evidence (0/1).
+// object_log_cells; object_z_min, object_z_max, object_height; footprint_long, footprint_short
+// (minimal rectangle of the cells above floor level, 3 % of them trimmed at each end of each
+// axis); object_on_floor (z_min under 0.05); object_supporters, object_load (counts);
+// lift_log_hits (cells of other objects over the object's points within lift_clearance);
+// push_log_hits_<dir>, push_free_<dir> (free travel to the nearest blocker, measured between
+// voxel means; clearance + voxel when free), push_log_hits_above_<dir> for front, left, back,
+// right; part_min_width, part_log_thin; and rule_<label>: the spec's six rules applied to this
+// evidence (0/1).
 #include <cmath>
 #include <nlohmann/json.hpp>
 #include <stdexcept>

@@ -38,9 +38,18 @@ class OccupancyGrid {
  public:
   explicit OccupancyGrid(const std::vector<SegmentVoxel>& voxels) {
     for (const SegmentVoxel& v : voxels) {
-      auto& list = cells_[VoxelKey(v.cell.x(), v.cell.y(), v.cell.z())];
-      if (std::find(list.begin(), list.end(), v.segment) == list.end()) list.push_back(v.segment);
+      const int64_t key = VoxelKey(v.cell.x(), v.cell.y(), v.cell.z());
+      auto& list = cells_[key];
+      if (std::find(list.begin(), list.end(), v.segment) == list.end()) {
+        list.push_back(v.segment);
+        means_[key].push_back(v.mean);
+      }
     }
+  }
+  /// Mean point of each segment in a cell, in the order of At (empty when none).
+  const std::vector<Eigen::Vector3f>& MeansAt(const Eigen::Vector3i& c) const {
+    auto it = means_.find(VoxelKey(c.x(), c.y(), c.z()));
+    return it == means_.end() ? empty_means_ : it->second;
   }
   /// Segments in a cell (empty when none).
   const std::vector<uint32_t>& At(const Eigen::Vector3i& c) const {
@@ -50,7 +59,9 @@ class OccupancyGrid {
 
  private:
   std::unordered_map<int64_t, std::vector<uint32_t>> cells_;
+  std::unordered_map<int64_t, std::vector<Eigen::Vector3f>> means_;
   std::vector<uint32_t> empty_;
+  std::vector<Eigen::Vector3f> empty_means_;
 };
 
 std::vector<std::pair<uint32_t, uint32_t>> AdjacentPairs(const std::vector<SegmentVoxel>& voxels,
@@ -71,10 +82,25 @@ std::vector<std::pair<uint32_t, uint32_t>> AdjacentPairs(const std::vector<Segme
   return pairs;
 }
 
-/// +1 when b stands entirely above a, -1 when a stands entirely above b, 0 otherwise.
-int StackOrder(const SegmentStats& a, const SegmentStats& b, float tolerance) {
-  if (b.min.z() >= a.max.z() - tolerance && b.max.z() > a.max.z() + tolerance) return 1;
-  if (a.min.z() >= b.max.z() - tolerance && a.max.z() > b.max.z() + tolerance) return -1;
+/// True when b stands entirely above a: b starts at a's top (within tolerance) and rises over
+/// it. Over a horizontal surface the rise is measured from the surface's plane (its centroid
+/// height), so that thin things lying on it (a book, a lid) count as above it.
+bool StandsAbove(const SegmentStats& a, const SegmentStats& b, float tolerance, float surface_step_m) {
+  if (b.min.z() < a.max.z() - tolerance) return false;
+  if (b.max.z() > a.max.z() + tolerance) return true;
+  return a.horizontal() && b.centroid.z() > a.centroid.z() + surface_step_m;
+}
+
+/// +1 when b stands entirely above a, -1 when a stands entirely above b, 0 otherwise. Two
+/// horizontal surfaces whose heights differ by more than surface_step_m are stacked (a book on a
+/// table, a table top over a box under it), however thin the upper one.
+int StackOrder(const SegmentStats& a, const SegmentStats& b, float tolerance, float surface_step_m) {
+  if (a.horizontal() && b.horizontal()) {
+    const float step_m = b.centroid.z() - a.centroid.z();
+    if (std::abs(step_m) > surface_step_m) return step_m > 0 ? 1 : -1;
+  }
+  if (StandsAbove(a, b, tolerance, surface_step_m)) return 1;
+  if (StandsAbove(b, a, tolerance, surface_step_m)) return -1;
   return 0;
 }
 
@@ -96,14 +122,43 @@ bool IsLegUnder(const SegmentStats& leg, const SegmentStats& surface) {
   const bool linear = (leg.eigenvalues(0) - leg.eigenvalues(1)) / l0 > 0.6f &&
                       std::abs(leg.eigenvectors.col(0).z()) > 0.8f;
   if (!linear || leg.width_m() > 0.12f) return false;
+  // A leg reaches down through the lower half of the surface's height, towards the floor: a
+  // chair's back post under a table's edge starts at the seat, higher up.
+  const float lowest_z_m = std::min(surface.min.z() - 0.1f, 0.5f * surface.min.z());
   const bool just_under = leg.max.z() <= surface.max.z() && leg.max.z() >= surface.min.z() - 0.12f &&
-                          leg.min.z() < surface.min.z() - 0.1f;
+                          leg.min.z() < lowest_z_m;
   const float margin = 0.05f;
   const bool inside = leg.centroid.x() > surface.min.x() - margin &&
                       leg.centroid.x() < surface.max.x() + margin &&
                       leg.centroid.y() > surface.min.y() - margin &&
                       leg.centroid.y() < surface.max.y() + margin;
   return just_under && inside;
+}
+
+/// True for a piece of a bar: linear, at most max_width_m across, its long axis vertical (within
+/// acos(0.8)) when vertical is set, horizontal (within asin(0.3)) otherwise.
+bool IsBarPiece(const SegmentStats& s, float max_width_m, bool vertical) {
+  const float l0 = std::max(s.eigenvalues(0), 1e-9f);
+  const float axis_z = std::abs(s.eigenvectors.col(0).z());
+  const bool linear = (s.eigenvalues(0) - s.eigenvalues(1)) / l0 > 0.6f && s.width_m() <= max_width_m;
+  return linear && (vertical ? axis_z > 0.8f : axis_z < 0.3f);
+}
+
+/// True when a vertical bar stands on the rim of a horizontal surface and rises over it: a
+/// backrest's post on a seat. Something standing on a surface stands inside it, rarely at its
+/// rim. The rim is the outer quarter of the surface's half-width (from its covariance).
+bool IsPostOnRim(const SegmentStats& surface, const SegmentStats& post, float max_width_m) {
+  if (!surface.horizontal() || !IsBarPiece(post, max_width_m, true)) return false;
+  if (post.max.z() < surface.max.z() + 0.1f) return false;
+  const float half_short_m = std::sqrt(3.f * std::max(surface.eigenvalues(1), 0.f));
+  const float half_long_m = std::sqrt(3.f * std::max(surface.eigenvalues(0), 0.f));
+  const float from_centre_m = (post.centroid.head<2>() - surface.centroid.head<2>()).norm();
+  return from_centre_m >= 0.75f * half_short_m && from_centre_m <= 1.42f * half_long_m + 0.05f;
+}
+
+/// True when a horizontal bar lies on a vertical one: a backrest's top bar on its posts.
+bool IsCrossbarOnPost(const SegmentStats& post, const SegmentStats& bar, float max_width_m) {
+  return IsBarPiece(post, max_width_m, true) && IsBarPiece(bar, max_width_m, false);
 }
 
 /// A contact where the upper segment rests on the lower one, rather than being its top.
@@ -117,25 +172,40 @@ struct Footprint {
   float long_m = 0, short_m = 0;
 };
 
-Footprint MinimalRectangle(const std::vector<Eigen::Vector2f>& points) {
+/// The values' range with trim_fraction of them cut off at each end (stray points of other
+/// objects in a segment, depth-edge outliers). Reorders values.
+std::pair<float, float> TrimmedRange(std::vector<float>& values, float trim_fraction) {
+  const size_t n = values.size();
+  const size_t cut = std::min((n - 1) / 2, static_cast<size_t>(trim_fraction * static_cast<float>(n)));
+  std::nth_element(values.begin(), values.begin() + cut, values.end());
+  const float low = values[cut];
+  std::nth_element(values.begin(), values.begin() + (n - 1 - cut), values.end());
+  return {low, values[n - 1 - cut]};
+}
+
+/// The minimal-area rectangle (sides in metres) holding the points but trim_fraction of them at
+/// each end of each axis.
+Footprint MinimalRectangle(const std::vector<Eigen::Vector2f>& points, float trim_fraction) {
+  if (points.empty()) return Footprint{};
   Footprint best{INFINITY, INFINITY};
   float best_area = INFINITY;
   for (int step = 0; step < 30; ++step) {
     const float yaw = static_cast<float>(step * M_PI / 60.0);  // 0 .. 87 degrees
     const Eigen::Vector2f axis(std::cos(yaw), std::sin(yaw)), normal(-axis.y(), axis.x());
-    float min_a = INFINITY, max_a = -INFINITY, min_b = INFINITY, max_b = -INFINITY;
-    for (const auto& p : points) {
-      const float a = p.dot(axis), b = p.dot(normal);
-      min_a = std::min(min_a, a), max_a = std::max(max_a, a);
-      min_b = std::min(min_b, b), max_b = std::max(max_b, b);
+    std::vector<float> along(points.size()), across(points.size());
+    for (size_t i = 0; i < points.size(); ++i) {
+      along[i] = points[i].dot(axis);
+      across[i] = points[i].dot(normal);
     }
+    const auto [min_a, max_a] = TrimmedRange(along, trim_fraction);
+    const auto [min_b, max_b] = TrimmedRange(across, trim_fraction);
     const float area = (max_a - min_a) * (max_b - min_b);
     if (area < best_area) {
       best_area = area;
       best = {std::max(max_a - min_a, max_b - min_b), std::min(max_a - min_a, max_b - min_b)};
     }
   }
-  return points.empty() ? Footprint{} : best;
+  return best;
 }
 
 class HypothesisBuilder {
@@ -180,13 +250,17 @@ class HypothesisBuilder {
           PassesThroughSurface(stats_[b], stats_[a], tolerance)) {
         continue;
       }
-      const int order = StackOrder(stats_[a], stats_[b], config_.stack_tolerance_m);
+      const int order = StackOrder(stats_[a], stats_[b], config_.stack_tolerance_m, config_.surface_step_m);
       if (order == 0) {
         components.Join(a, b);
         continue;
       }
       const uint32_t lower = order > 0 ? a : b, upper = order > 0 ? b : a;
-      if (IsSupportContact(stats_[lower], stats_[upper])) {
+      const float bar_width_m = limits_.grip_max_width_m;
+      if (IsPostOnRim(stats_[lower], stats_[upper], bar_width_m) ||
+          IsCrossbarOnPost(stats_[lower], stats_[upper], bar_width_m)) {
+        components.Join(a, b);  // a frame: a backrest's posts on its seat, its top bar on them
+      } else if (IsSupportContact(stats_[lower], stats_[upper])) {
         support.emplace_back(lower, upper);
       } else {
         components.Join(a, b);
@@ -227,7 +301,8 @@ class HypothesisBuilder {
       const int o = out_.segment_object[v.segment];
       if (seen[o].insert(VoxelKey(v.cell.x(), v.cell.y(), v.cell.z())).second) {
         object_cells_[o].push_back(v.cell);
-        footprint_points[o].push_back(v.mean.head<2>());
+        // Cells at floor level are as often floor the grouping took in as the object's feet.
+        if (v.mean.z() >= config_.ignore_below_z_m) footprint_points[o].push_back(v.mean.head<2>());
       }
     }
     for (size_t o = 0; o < out_.objects.size(); ++o) {
@@ -238,7 +313,7 @@ class HypothesisBuilder {
         object.z_min_m = std::min(object.z_min_m, stats_[s].min.z());
         object.z_max_m = std::max(object.z_max_m, stats_[s].max.z());
       }
-      const Footprint footprint = MinimalRectangle(footprint_points[o]);
+      const Footprint footprint = MinimalRectangle(footprint_points[o], config_.footprint_trim_fraction);
       object.footprint_long_m = footprint.long_m;
       object.footprint_short_m = footprint.short_m;
     }
@@ -258,27 +333,82 @@ class HypothesisBuilder {
     return false;
   }
 
+  /// True when the cell `above` holds another object (not a supporter, its load or a wall)
+  /// whose points lie over object o's points in `cell`, within half a voxel horizontally. The
+  /// voxel grid alone would put a table edge 1 cm beside a chair's back over the chair.
+  bool BlocksOverhead(int o, const Eigen::Vector3i& cell, const Eigen::Vector3i& above) const {
+    if (!Blocks(o, above, false)) return false;
+    const float radius_m = 0.5f * config_.voxel_m;
+    const auto& own_segments = grid_.At(cell);
+    const auto& own_means = grid_.MeansAt(cell);
+    const auto& segments = grid_.At(above);
+    const auto& means = grid_.MeansAt(above);
+    for (size_t i = 0; i < segments.size(); ++i) {
+      const int other = out_.segment_object[segments[i]];
+      if (out_.roles[segments[i]] != SegmentRole::kMovable || other == o ||
+          supporters_[o].count(other) || load_[o].count(other)) {
+        continue;
+      }
+      for (size_t j = 0; j < own_segments.size(); ++j) {
+        if (out_.segment_object[own_segments[j]] != o) continue;
+        if ((means[i].head<2>() - own_means[j].head<2>()).norm() <= radius_m) return true;
+      }
+    }
+    return false;
+  }
+
+  /// The free travel (metres) along u from object o's points in `cell` to the nearest points in
+  /// `moved` of an object that may block it (as in Blocks), from the voxel means; INFINITY when
+  /// nothing there blocks. Measured, not counted in cells, so that a chair 0.09 m from a table
+  /// and one 0.12 m away come out on the right sides of a 0.10 m clearance.
+  float GapAlong(int o, const Eigen::Vector3i& cell, const Eigen::Vector3i& moved,
+                 const Eigen::Vector2f& u) const {
+    if (!Blocks(o, moved)) return INFINITY;
+    const auto& own_segments = grid_.At(cell);
+    const auto& own_means = grid_.MeansAt(cell);
+    float front_m = -INFINITY;  // the object's leading point in the cell along u
+    for (size_t j = 0; j < own_segments.size(); ++j) {
+      if (out_.segment_object[own_segments[j]] == o) front_m = std::max(front_m, own_means[j].head<2>().dot(u));
+    }
+    const auto& segments = grid_.At(moved);
+    const auto& means = grid_.MeansAt(moved);
+    float gap_m = INFINITY;
+    for (size_t i = 0; i < segments.size(); ++i) {
+      const uint32_t s = segments[i];
+      const int other = out_.segment_object[s];
+      if (out_.roles[s] == SegmentRole::kFloor || other == o || supporters_[o].count(other) ||
+          load_[o].count(other)) {
+        continue;
+      }
+      gap_m = std::min(gap_m, means[i].head<2>().dot(u) - front_m);
+    }
+    return gap_m;
+  }
+
   void MeasurePushes(int o, ObjectHypothesis& object) {
     const int steps = std::max(1, static_cast<int>(std::lround(limits_.block_clearance_m / config_.voxel_m)));
     const int above_steps = static_cast<int>(std::lround(config_.above_search_m / config_.voxel_m));
     const int top_cell = static_cast<int>(std::floor(object.z_max_m / config_.voxel_m));
     for (int d = 0; d < 4; ++d) {
-      int first_hit = steps + 1, hits = 0, hits_above = 0;
+      const Eigen::Vector2f u(kDirections[d][0], kDirections[d][1]);
+      float first_hit_m = limits_.block_clearance_m + config_.voxel_m;
+      int hits = 0, hits_above = 0;
       for (const Eigen::Vector3i& cell : object_cells_[o]) {
         if ((cell.z() + 0.5f) * config_.voxel_m < config_.ignore_below_z_m) continue;
-        for (int k = 1; k <= steps; ++k) {
+        for (int k = 1; k <= steps + 1; ++k) {
           const Eigen::Vector3i moved = cell + Eigen::Vector3i(k * kDirections[d][0], k * kDirections[d][1], 0);
-          if (Blocks(o, moved)) {
+          const float gap_m = GapAlong(o, cell, moved, u);
+          if (gap_m <= limits_.block_clearance_m) {
             ++hits;
-            first_hit = std::min(first_hit, k);
+            first_hit_m = std::min(first_hit_m, std::max(gap_m, 0.f));
           }
-          if (cell.z() < top_cell - 1) continue;
+          if (k > steps || cell.z() < top_cell - 1) continue;
           for (int j = 1; j <= above_steps; ++j) hits_above += Blocks(o, moved + Eigen::Vector3i(0, 0, j));
         }
       }
       object.push_hits[d] = hits;
       object.push_hits_above[d] = hits_above;
-      object.push_free_m[d] = first_hit * config_.voxel_m;
+      object.push_free_m[d] = first_hit_m;
     }
   }
 
@@ -286,7 +416,7 @@ class HypothesisBuilder {
     const int steps = std::max(1, static_cast<int>(std::lround(limits_.lift_clearance_m / config_.voxel_m)));
     int hits = 0;
     for (const Eigen::Vector3i& cell : object_cells_[o]) {
-      for (int k = 1; k <= steps; ++k) hits += Blocks(o, cell + Eigen::Vector3i(0, 0, k), false);
+      for (int k = 1; k <= steps; ++k) hits += BlocksOverhead(o, cell, cell + Eigen::Vector3i(0, 0, k));
     }
     object.lift_hits = hits + static_cast<int>(load_[o].size());
   }

@@ -34,6 +34,8 @@ struct HypothesisConfig {
   float wall_min_top_z_m = 1.5f;     ///< vertical planes reaching this high are walls
   float wall_min_span_z_m = 1.2f;    ///< ... or spanning this much height
   float stack_tolerance_m = 0.03f;   ///< "entirely above": lowest point over the other's top minus this
+  float surface_step_m = 0.015f;     ///< horizontal surfaces further apart in height are stacked
+  float footprint_trim_fraction = 0.03f;  ///< share of cells cut at each end of a footprint axis
   float above_search_m = 0.30f;      ///< how far above the top a push sweep also looks
 };
 
@@ -47,7 +49,7 @@ struct ObjectHypothesis {
   int num_supporters = 0, num_load = 0;
   int lift_hits = 0;                         ///< other cells met moving up by lift_clearance
   std::array<int, 4> push_hits{};            ///< front, left, back, right (base frame)
-  std::array<float, 4> push_free_m{};        ///< first blocked shift, or clearance + voxel
+  std::array<float, 4> push_free_m{};        ///< free travel to the nearest blocker, or clearance + voxel
   std::array<int, 4> push_hits_above{};      ///< the same sweep extended upwards (occlusion)
   float min_part_width_m = 1.f;              ///< thinnest reachable segment
   int thin_parts = 0;                        ///< reachable segments at most grip_max_width wide

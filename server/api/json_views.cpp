@@ -36,6 +36,7 @@ nlohmann::json LabelsJson(const store::LabelRecord& labels) {
 nlohmann::json MapJson(const MapInfo& map) {
   return {{"name", map.record.name},         {"num_scans", map.num_scans},
           {"num_segments", map.num_segments}, {"num_objects", map.num_objects},
+          {"octree_pending_scans", map.octree_pending_scans},
           {"resolution_m", map.record.resolution_m}, {"max_range_m", map.record.max_range_m},
           {"created_at", map.record.created_at}};
 }

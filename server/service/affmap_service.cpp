@@ -131,6 +131,7 @@ MapInfo internal::DescribeMap(const store::Store& store, const MapState& state) 
   if (store.ListScans(state.record.name, 1, 0, &total).ok()) info.num_scans = total;
   info.num_segments = state.reads.NumSegments();
   info.num_objects = state.reads.NumObjects();
+  info.octree_pending_scans = state.NumScansPendingOctree();
   return info;
 }
 

@@ -44,6 +44,7 @@ struct MapInfo {
   int64_t num_scans = 0;
   size_t num_segments = 0;
   size_t num_objects = 0;
+  size_t octree_pending_scans = 0;  ///< acknowledged scans not yet in the octree
 };
 
 /// A segment with its features by name.

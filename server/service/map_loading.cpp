@@ -50,7 +50,7 @@ ObjectSummary SummariseObject(const store::ObjectRecord& object,
     if (it == segments_by_id.end() || it->id != member) continue;
     summary.scans.push_back(it->scan_id);
     for (int l = 0; l < kNumLabels; ++l) {
-      weighted_probabilities[l] += it->probabilities[l] * double{it->num_points};
+      weighted_probabilities[l] += it->probabilities[l] * static_cast<double>(it->num_points);
     }
     for (int axis = 0; axis < 3; ++axis) {
       weighted[axis] += it->centroid[axis] * it->num_points;

@@ -19,6 +19,11 @@ int64_t MapState::OctreeCompleteUpTo() const {
   return std::min(octree_last_scan_id, *octree_pending.begin() - 1);
 }
 
+size_t MapState::NumScansPendingOctree() const {
+  std::lock_guard lock(octree_mutex);
+  return octree_pending.size();
+}
+
 std::shared_ptr<MapState> MapRegistry::Find(const std::string& name) const {
   std::shared_lock lock(mutex_);
   auto it = maps_.find(name);

@@ -25,7 +25,7 @@ struct MapState {
   std::mutex merge_mutex;
   std::unique_ptr<MultiViewMerger> merger;  ///< null until built (after a restart: lazily)
 
-  std::mutex octree_mutex;
+  mutable std::mutex octree_mutex;
   std::set<int64_t> octree_pending;  ///< stored scans not yet in the octree
   int64_t octree_last_scan_id = 0;   ///< the largest scan id inserted
   int scans_since_octree_save = 0;
@@ -36,6 +36,8 @@ struct MapState {
   void SetOctree(std::shared_ptr<OccupancyMap> octree);
   /// The id up to which every scan is in the octree (for its snapshot). Hold octree_mutex.
   int64_t OctreeCompleteUpTo() const;
+  /// How many stored scans the octree has not taken in yet (takes octree_mutex).
+  size_t NumScansPendingOctree() const;
 
  private:
   mutable std::mutex octree_pointer_mutex_;

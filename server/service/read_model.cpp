@@ -65,7 +65,7 @@ LabelProbabilities AskedObjectProbabilities(
     auto it = by_id.find(member);
     if (it == by_id.end()) continue;
     const LabelProbabilities p = AskedProbabilities(*it->second, query);
-    for (int l = 0; l < kNumLabels; ++l) sum[l] += p[l] * double{it->second->num_points};
+    for (int l = 0; l < kNumLabels; ++l) sum[l] += p[l] * static_cast<double>(it->second->num_points);
     weight += it->second->num_points;
   }
   LabelProbabilities asked = object.probabilities;

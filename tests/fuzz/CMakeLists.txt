@@ -11,7 +11,7 @@ if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
 endif()
 
 set(affmap_fuzz_flags -fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined
-                      -fno-omit-frame-pointer -g)
+                      -fno-omit-frame-pointer)
 # The parsers' own libraries get coverage feedback and the sanitizers too.
 foreach(lib affmap_core affmap_cloud_io affmap_schema affmap_map)
   target_compile_options(${lib} PRIVATE ${affmap_fuzz_flags})

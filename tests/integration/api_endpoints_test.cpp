@@ -364,6 +364,7 @@ TEST_F(ApiTest, ObjectsAndTree) {
 }
 
 TEST_F(ApiTest, OccupancyOnBoxAndBeforeIt) {
+  ASSERT_TRUE(WaitForOctree(*client_, "lab"));
   json on_box = GetJson("/v1/maps/lab/occupancy?x=1.225&y=0.025&z=0.275", "occupancy.schema.json");
   EXPECT_EQ(on_box["state"], "occupied") << on_box.dump();
   json before = GetJson("/v1/maps/lab/occupancy?x=0.625&y=0.025&z=0.525", "occupancy.schema.json");

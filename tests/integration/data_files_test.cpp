@@ -148,6 +148,7 @@ TEST_F(DataFilesTest, SyntheticOfficeViewsWithPoses) {
   ASSERT_TRUE(MatchesSchema(liftable, "candidates.schema.json"));
   EXPECT_FALSE(liftable["candidates"].empty());
   // A table top is seen: its upper surface is occupied in the map.
+  ASSERT_TRUE(WaitForOctree(*client_, "office"));
   int occupied_tops = 0, tables = 0;
   for (const auto& object : scene["objects"]) {
     if (object["class"] != "table") continue;

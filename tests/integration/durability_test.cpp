@@ -77,6 +77,7 @@ TEST(DurabilityTest, RestartAfterSigtermServesTheSameScans) {
                          "/v1/maps/persist/objects?limit=1000",
                          "/v1/maps/persist/occupancy?x=1.225&y=0.025&z=0.275",
                          "/v1/models"};
+  ASSERT_TRUE(WaitForOctree(*client, "persist"));
   std::vector<json> before;
   for (const char* path : paths) before.push_back(BodyJson(client->Get(path)));
   ASSERT_EQ(before[4]["state"], "occupied");

@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <thread>
 
 #include "schema/json_schema.h"
 
@@ -135,6 +136,24 @@ httplib::Result UploadScan(httplib::Client& client, const std::string& map,
                            const std::string& cloud, const json& meta,
                            const httplib::Headers& headers) {
   return UploadScanText(client, map, cloud, meta.dump(), headers);
+}
+
+::testing::AssertionResult WaitForOctree(httplib::Client& client, const std::string& map,
+                                         double timeout_s) {
+  const auto deadline = std::chrono::steady_clock::now() +
+                        std::chrono::milliseconds(static_cast<int64_t>(timeout_s * 1000));
+  while (true) {
+    auto res = client.Get(("/v1/maps/" + map).c_str());
+    const json body = BodyJson(res);
+    if (body.is_object() && body.value("octree_pending_scans", -1) == 0) {
+      return ::testing::AssertionSuccess();
+    }
+    if (std::chrono::steady_clock::now() > deadline) {
+      return ::testing::AssertionFailure() << "octree of map " << map << " not caught up after "
+                                           << timeout_s << " s: " << Describe(res);
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
 }
 
 RawResponse RawExchange(int port, const std::string& bytes, double timeout_s) {

@@ -44,6 +44,11 @@ httplib::Result UploadScan(httplib::Client& client, const std::string& map,
                            const std::string& cloud, const json& meta,
                            const httplib::Headers& headers = {});
 
+/// Waits until GET /v1/maps/{map} reports octree_pending_scans 0 (octree insertion runs after an
+/// upload is answered), for up to timeout_s; fails with the last answer.
+::testing::AssertionResult WaitForOctree(httplib::Client& client, const std::string& map,
+                                         double timeout_s = 30);
+
 /// A response read from a raw socket: status 0 when none came.
 struct RawResponse {
   int status = 0;

@@ -29,6 +29,7 @@ inline json MapExample() {
           {"num_scans", 2},
           {"num_segments", 31},
           {"num_objects", 12},
+          {"octree_pending_scans", 0},
           {"resolution_m", 0.05},
           {"max_range_m", 5},
           {"created_at", "2026-12-12T01:02:03Z"}};

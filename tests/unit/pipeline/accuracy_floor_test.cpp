@@ -1,0 +1,76 @@
+// Accuracy regression floors: Table II of the embedded default model on the public labelled sets,
+// exactly what `affmap eval --scenes DIR` prints. Reads ../shared/data/synthetic-office and
+// ../shared/data/mosd-affordance (CI has them beside the checkout); skips when they are absent.
+// The floors sit a little under the figures in the README's Accuracy section, so that a change
+// that loses accuracy fails here instead of only in a table nobody re-measured.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <sstream>
+
+#include "learning/metrics.h"
+#include "pipeline/affordance_model.h"
+#include "pipeline/labelled_rows.h"
+#include "pipeline/scene_prediction.h"
+
+namespace affmap {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct AccuracyFloor {
+  const char* data_set;               ///< folder under ../shared/data
+  double min_positive_precision = 0;  ///< average over labels, positive class
+  double min_positive_recall = 0;
+  double min_weighted_precision = 0;  ///< WEKA's class-weighted average
+  double min_weighted_recall = 0;
+};
+
+/// Table II of the default model on every scene folder under root.
+Result<Table2> DefaultModelTable(const fs::path& root) {
+  auto folders = FindSceneFolders({root});
+  if (!folders.ok()) return folders.status();
+  ScenePredictionOptions options;
+  FeatureExtractor extractor;
+  if (Status added = AddBuiltinFeatures(extractor, options.pipeline); !added.ok()) return added;
+  auto model_file = EmbeddedDefaultModel();
+  if (!model_file.ok()) return model_file.status();
+  auto model = AffordanceModel::Create(*model_file, extractor.feature_names());
+  if (!model.ok()) return model.status();
+  std::ostringstream progress;
+  auto rows = BuildLabelledRows(*folders, extractor, options.pipeline, progress);
+  if (!rows.ok()) return rows.status();
+  auto probabilities = model->Predict(rows->features);
+  if (!probabilities.ok()) return probabilities.status();
+  return ComputeTable2(rows->truth, *probabilities);
+}
+
+class AccuracyFloorTest : public ::testing::TestWithParam<AccuracyFloor> {};
+
+TEST_P(AccuracyFloorTest, DefaultModelStaysAboveTheMeasuredFigures) {
+  const AccuracyFloor& floor = GetParam();
+  const fs::path root = fs::path(AFFMAP_SHARED_DATA_DIR) / floor.data_set;
+  if (!fs::is_directory(root)) GTEST_SKIP() << root << " not found (../shared/data is not here)";
+  auto table = DefaultModelTable(root);
+  ASSERT_TRUE(table.ok()) << table.status().ToString();
+  std::ostringstream shown;
+  shown << floor.data_set << ", " << table->segments << " segments:\n" << FormatTable2(*table);
+  EXPECT_GE(table->average_positive.precision, floor.min_positive_precision) << shown.str();
+  EXPECT_GE(table->average_positive.recall, floor.min_positive_recall) << shown.str();
+  EXPECT_GE(table->average_weighted.precision, floor.min_weighted_precision) << shown.str();
+  EXPECT_GE(table->average_weighted.recall, floor.min_weighted_recall) << shown.str();
+}
+
+// Measured (README, Accuracy): synthetic-office 77.2 / 76.0 positive, 91.8 / 91.3 weighted;
+// mosd-affordance 82.9 / 87.5 positive, 73.6 / 74.6 weighted.
+INSTANTIATE_TEST_SUITE_P(
+    SharedData, AccuracyFloorTest,
+    ::testing::Values(AccuracyFloor{"synthetic-office", 0.75, 0.74, 0.90, 0.90},
+                      AccuracyFloor{"mosd-affordance", 0.81, 0.85, 0.72, 0.73}),
+    [](const ::testing::TestParamInfo<AccuracyFloor>& info) {
+      return info.param.data_set[0] == 's' ? std::string("synthetic_office")
+                                           : std::string("mosd_affordance");
+    });
+
+}  // namespace
+}  // namespace affmap
