@@ -38,6 +38,9 @@ reports=$(cd "$build_dir" && pwd)/sanitizer-reports
 rm -rf "$reports" && mkdir -p "$reports"
 asan_options=${ASAN_OPTIONS:-detect_leaks=1:strict_init_order=1:check_initialization_order=1}
 ubsan_options=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
+# The accuracy floors replay the whole pipeline on 66 scenes (2 min under ASan) and check figures,
+# not memory: the Release run has them, and affmapd_data_test feeds the same data through here.
+gtest_filter='-SharedData/AccuracyFloorTest.*'
 failed=()
 for t in "${present[@]}"; do
   log=$build_dir/tests/$t.san.log
@@ -45,7 +48,7 @@ for t in "${present[@]}"; do
   export ASAN_OPTIONS="$asan_options:log_path=$reports/$t.asan"
   export UBSAN_OPTIONS="$ubsan_options:log_path=$reports/$t.ubsan"
   t0=$(date +%s)
-  if (cd "$build_dir/tests" && "./$t" --gtest_brief=1) >"$log" 2>&1; then result=ok; else result=FAILED; fi
+  if (cd "$build_dir/tests" && "./$t" --gtest_brief=1 --gtest_filter="$gtest_filter") >"$log" 2>&1; then result=ok; else result=FAILED; fi
   # A report can come with exit 0 (e.g. from a child process); count it as a finding too.
   found=$(find "$reports" -name "$t.*" -size +0 | sort)
   if [ -n "$found" ]; then result=FAILED; fi
