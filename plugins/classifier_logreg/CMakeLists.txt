@@ -5,9 +5,8 @@ affmap_add_plugin(classifier_logreg
     binary_logistic.cpp
     logreg_model.cpp
     logreg_options.cpp
-    matrix_checks.cpp
     standardizer.cpp
-  LIBS Eigen3::Eigen nlohmann_json::nlohmann_json
+  LIBS affmap_classifier_common Eigen3::Eigen nlohmann_json::nlohmann_json
   KIND classifier VERSION 1.0.0
   DESCRIPTION "Per-label L2-regularised logistic regression")
 # Direct linkers include "classifier_logreg/classifier_logreg.h" for the descriptor function.

@@ -145,8 +145,7 @@ bool ModelFromJson(const nlohmann::json& parameters, Model* model, std::string* 
   }
   loaded.training_rows = parameters.value("training_rows", size_t{0});
   if (parameters.contains("options")) {
-    const std::string text = parameters["options"].dump();
-    if (!ParseFitOptions(text.c_str(), FitOptions{}, &loaded.options, error)) return false;
+    if (!ParseFitOptions(parameters["options"], FitOptions{}, &loaded.options, error)) return false;
   }
   *model = std::move(loaded);
   return true;

@@ -3,7 +3,6 @@
 
 #include <cstddef>
 #include <nlohmann/json_fwd.hpp>
-#include <optional>
 #include <string>
 
 namespace affmap::logreg {
@@ -16,17 +15,9 @@ struct FitOptions {
   double gradient_tolerance = 1e-9;  ///< stop when |gradient| <= this * total sample weight
 };
 
-/// What create's configuration holds: default fit options and an optional label count check.
-struct PluginConfig {
-  FitOptions defaults;
-  std::optional<size_t> num_labels;  ///< when set, train and load refuse other label counts
-};
-
-/// Reads fit options from JSON text (NULL or empty: base unchanged); unknown keys are errors.
-bool ParseFitOptions(const char* json_text, const FitOptions& base, FitOptions* out,
+/// Applies the keys of a JSON object to base; unknown keys and bad values are errors.
+bool ParseFitOptions(const nlohmann::json& object, const FitOptions& base, FitOptions* out,
                      std::string* error);
-/// Reads create's configuration: the fit option keys plus "num_labels".
-bool ParsePluginConfig(const char* json_text, PluginConfig* out, std::string* error);
 /// The options as JSON, recorded in the model parameters.
 nlohmann::json FitOptionsToJson(const FitOptions& options);
 

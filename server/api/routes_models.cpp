@@ -45,6 +45,7 @@ Result<TrainRequest> TrainRequestOf(const nlohmann::json& body) {
   }
   request.folds = body.value("folds", 4);
   request.l2 = body.value("l2", 1.0);
+  request.classifier = body.value("classifier", request.classifier);
   request.activate = body.value("activate", false);
   return request;
 }

@@ -10,4 +10,4 @@ add_library(affmap_learning STATIC
 target_include_directories(affmap_learning PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(affmap_learning
   PUBLIC affmap_core affmap_sdk Eigen3::Eigen nlohmann_json::nlohmann_json
-  PRIVATE classifier_logreg)
+  PRIVATE classifier_logreg classifier_gbt)

@@ -2,6 +2,7 @@
 
 #include <utility>
 
+#include "classifier_gbt/classifier_gbt.h"
 #include "classifier_logreg/classifier_logreg.h"
 
 namespace affmap {
@@ -197,6 +198,14 @@ Result<std::vector<LabelProbabilities>> Classifier::PredictRowMajor(const float*
 
 const affmap_plugin_descriptor* DefaultClassifierDescriptor() {
   return classifier_logreg_descriptor();
+}
+
+const affmap_plugin_descriptor* BuiltinClassifierDescriptor(const std::string& name) {
+  for (const affmap_plugin_descriptor* builtin :
+       {classifier_logreg_descriptor(), classifier_gbt_descriptor()}) {
+    if (name == builtin->name) return builtin;
+  }
+  return nullptr;
 }
 
 }  // namespace affmap

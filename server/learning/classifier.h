@@ -72,6 +72,8 @@ class Classifier {
 
 /// The descriptor of the default classifier, classifier_logreg (linked in statically).
 const affmap_plugin_descriptor* DefaultClassifierDescriptor();
+/// The built-in classifier of that name (classifier_logreg or classifier_gbt), else NULL.
+const affmap_plugin_descriptor* BuiltinClassifierDescriptor(const std::string& name);
 
 /// Checks that a descriptor is a classifier plugin this host can drive (ABI and vtable).
 Status CheckClassifierDescriptor(const affmap_plugin_descriptor* descriptor);

@@ -12,10 +12,12 @@ Result<AffordanceModel> AffordanceModel::Create(ModelFile model,
                                                 const affmap_plugin_descriptor* classifier_plugin) {
   if (Status layout = CheckFeatureLayout(model, feature_names); !layout.ok()) return layout;
   const affmap_plugin_descriptor* descriptor =
-      classifier_plugin != nullptr ? classifier_plugin : DefaultClassifierDescriptor();
-  if (model.classifier_name != descriptor->name) {
-    return Status(ErrorCode::kUnsupported, "model needs classifier " + model.classifier_name +
-                                               ", this build has " + descriptor->name);
+      classifier_plugin != nullptr ? classifier_plugin
+                                   : BuiltinClassifierDescriptor(model.classifier_name);
+  if (descriptor == nullptr || model.classifier_name != descriptor->name) {
+    return Status(ErrorCode::kUnsupported,
+                  "model needs classifier " + model.classifier_name + ", this build has " +
+                      (descriptor == nullptr ? "no such plugin" : descriptor->name));
   }
   auto classifier = Classifier::Create(descriptor);
   if (!classifier.ok()) return classifier.status();

@@ -16,7 +16,7 @@ class AffordanceModel {
  public:
   /// Loads a model against the feature layout a pipeline produces; an error when they differ
   /// or when its classifier is not one this build has.
-  /// The classifier is the given plugin, or the built-in classifier_logreg when null.
+  /// The classifier is the given plugin, or the built-in one the model names when null.
   static Result<AffordanceModel> Create(ModelFile model, const std::vector<std::string>& feature_names,
                                         const affmap_plugin_descriptor* classifier = nullptr);
   /// Probabilities of the six labels per row.

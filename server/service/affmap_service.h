@@ -61,6 +61,7 @@ struct TrainRequest {
   std::optional<std::pair<uint64_t, uint64_t>> synthetic_seeds;  ///< generated scenes
   int folds = 4;
   double l2 = 1.0;
+  std::string classifier = "classifier_logreg";  ///< the classifier plugin to train
   bool activate = false;
 };
 

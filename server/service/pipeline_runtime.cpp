@@ -3,7 +3,7 @@
 namespace affmap {
 
 Result<std::unique_ptr<PipelineRuntime>> PipelineRuntime::Create(const ServiceConfig& config,
-                                                                  const PluginHost& host) {
+                                                                 const PluginHost& host) {
   std::unique_ptr<PipelineRuntime> runtime(new PipelineRuntime());
   runtime->host_ = &host;
   runtime->options_.pipeline = config.pipeline;
@@ -19,21 +19,26 @@ Result<std::unique_ptr<PipelineRuntime>> PipelineRuntime::Create(const ServiceCo
       !added.ok()) {
     return added;
   }
-  runtime->classifier_ = host.Find(AFFMAP_PLUGIN_CLASSIFIER, "classifier_logreg");
-  if (runtime->classifier_ == nullptr) {
-    runtime->warnings_.push_back(
-        "classifier plugin classifier_logreg not found in the plugin folders: using the built-in "
-        "copy");
-    runtime->classifier_ = DefaultClassifierDescriptor();
+  for (const char* name : {"classifier_logreg", "classifier_gbt"}) {
+    if (host.Find(AFFMAP_PLUGIN_CLASSIFIER, name) != nullptr) continue;
+    runtime->warnings_.push_back(std::string("classifier plugin ") + name +
+                                 " not found in the plugin folders: using the built-in copy");
   }
   return runtime;
 }
 
+const affmap_plugin_descriptor* PipelineRuntime::Classifier(const std::string& name) const {
+  if (const auto* loaded = host_->Find(AFFMAP_PLUGIN_CLASSIFIER, name)) return loaded;
+  return BuiltinClassifierDescriptor(name);
+}
+
 Result<AffordanceModel> PipelineRuntime::LoadModel(const ModelFile& file) const {
-  const affmap_plugin_descriptor* classifier =
-      host_->Find(AFFMAP_PLUGIN_CLASSIFIER, file.classifier_name);
-  return AffordanceModel::Create(file, extractor_.feature_names(),
-                                 classifier != nullptr ? classifier : classifier_);
+  const affmap_plugin_descriptor* classifier = Classifier(file.classifier_name);
+  if (classifier == nullptr) {
+    return Status(ErrorCode::kUnsupported, "model needs classifier " + file.classifier_name +
+                                               ", which is neither loaded nor built in");
+  }
+  return AffordanceModel::Create(file, extractor_.feature_names(), classifier);
 }
 
 void PipelineRuntime::Activate(int64_t id, AffordanceModel model) {

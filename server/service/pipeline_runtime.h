@@ -25,13 +25,13 @@ struct ActiveModel {
 /// The feature extractor and the active model.
 class PipelineRuntime {
  public:
-  /// Builds the extractor from the host's feature plugins (the host must outlive the runtime), falling back to the built-in copy
-  /// of each one the host does not have (noted in warnings()).
+  /// Builds the extractor from the host's feature plugins (the host must outlive the runtime),
+  /// falling back to the built-in copy of each one the host does not have (noted in warnings()).
   static Result<std::unique_ptr<PipelineRuntime>> Create(const ServiceConfig& config,
                                                          const PluginHost& host);
 
   /// Loads a model file against this pipeline's features and the classifier plugin it names
-  /// (a loaded plugin of that name, else the built-in classifier_logreg).
+  /// (see Classifier).
   Result<AffordanceModel> LoadModel(const ModelFile& file) const;
   /// Makes a loaded model the one uploads use.
   void Activate(int64_t id, AffordanceModel model);
@@ -40,8 +40,9 @@ class PipelineRuntime {
 
   const FeatureExtractor& extractor() const { return extractor_; }
   const ScenePredictionOptions& options() const { return options_; }
-  /// The classifier descriptor for training (the host's classifier_logreg or the built-in one).
-  const affmap_plugin_descriptor* classifier() const { return classifier_; }
+  /// The classifier plugin of that name: the host's loaded one, else the built-in copy, else
+  /// NULL.
+  const affmap_plugin_descriptor* Classifier(const std::string& name) const;
   /// Why a built-in copy was used instead of a loaded plugin, one line each.
   const std::vector<std::string>& warnings() const { return warnings_; }
 
@@ -50,7 +51,6 @@ class PipelineRuntime {
   const PluginHost* host_ = nullptr;  ///< outlives the runtime
   FeatureExtractor extractor_;
   ScenePredictionOptions options_;
-  const affmap_plugin_descriptor* classifier_ = nullptr;
   std::vector<std::string> warnings_;
   mutable std::mutex active_mutex_;
   std::shared_ptr<const ActiveModel> active_;

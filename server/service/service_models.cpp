@@ -37,7 +37,9 @@ Result<std::vector<store::ModelRecord>> AffmapService::ListModels() const {
   return store_->ListModels();
 }
 
-Result<store::ModelRecord> AffmapService::GetModel(int64_t id) const { return store_->GetModel(id); }
+Result<store::ModelRecord> AffmapService::GetModel(int64_t id) const {
+  return store_->GetModel(id);
+}
 
 Result<store::JobRecord> AffmapService::GetJob(int64_t id) const { return store_->GetJob(id); }
 
@@ -46,12 +48,20 @@ Result<int64_t> AffmapService::StartTraining(const TrainRequest& request) {
   for (const std::string& map : request.maps) {
     if (auto state = MapOrError(map); !state.ok()) return state.status();
   }
+  if (runtime_->Classifier(request.classifier) == nullptr) {
+    return Status(ErrorCode::kInvalidValue,
+                  "no classifier plugin named '" + request.classifier +
+                      "' (classifier_logreg and classifier_gbt are built in)");
+  }
   store::JobRecord job;
   job.kind = "train";
   job.state = "queued";
   job.message = "waiting for the training worker";
-  job.params_json = nlohmann::json{{"name", request.name}, {"maps", request.maps},
-                                   {"folds", request.folds}, {"l2", request.l2},
+  job.params_json = nlohmann::json{{"name", request.name},
+                                   {"maps", request.maps},
+                                   {"folds", request.folds},
+                                   {"l2", request.l2},
+                                   {"classifier", request.classifier},
                                    {"activate", request.activate}}
                         .dump();
   job.created_at = job.updated_at = store::NowRfc3339();
@@ -83,9 +93,9 @@ void AffmapService::RunTraining(int64_t job_id, TrainRequest request) {
   if (!loaded.ok()) return;
   store::JobRecord job = *loaded;
   auto fail = [&](const Status& status) {
-    job.error_json = nlohmann::json{{"code", ErrorCodeName(status.code())},
-                                    {"message", status.message()}}
-                         .dump();
+    job.error_json =
+        nlohmann::json{{"code", ErrorCodeName(status.code())}, {"message", status.message()}}
+            .dump();
     UpdateJob(job, "failed", job.progress, status.message());
   };
   UpdateJob(job, "running", 0.05, "gathering labelled segments");
@@ -111,12 +121,13 @@ void AffmapService::RunTraining(int64_t job_id, TrainRequest request) {
     synth.last_seed = request.synthetic_seeds->second;
     synth.profile = runtime_->Active()->model.file().robot_profile;
     std::ostringstream progress;
-    if (Status generated = synth::GenerateScenes(synth, progress); !generated.ok()) return fail(generated);
+    if (Status generated = synth::GenerateScenes(synth, progress); !generated.ok())
+      return fail(generated);
     UpdateJob(job, "running", 0.3, "segmenting generated scenes");
     auto folders = FindSceneFolders({folder});
     if (!folders.ok()) return fail(folders.status());
-    auto scene_rows = BuildLabelledRows(*folders, runtime_->extractor(),
-                                        runtime_->options().pipeline, progress);
+    auto scene_rows =
+        BuildLabelledRows(*folders, runtime_->extractor(), runtime_->options().pipeline, progress);
     std::error_code ignored;
     std::filesystem::remove_all(folder, ignored);
     if (!scene_rows.ok()) return fail(scene_rows.status());
@@ -143,12 +154,12 @@ void AffmapService::RunTraining(int64_t job_id, TrainRequest request) {
   if (request.folds >= 2 && static_cast<int>(groups.size()) >= request.folds) {
     UpdateJob(job, "running", 0.6, "cross-validating");
     auto cv = CrossValidate(features, rows.truth, rows.group, request.folds,
-                            runtime_->classifier(), options);
+                            runtime_->Classifier(request.classifier), options);
     if (!cv.ok()) return fail(cv.status());
     table2 = Table2ToJson(cv->table);
   }
   UpdateJob(job, "running", 0.85, "training the final model");
-  auto classifier = Classifier::Create(runtime_->classifier());
+  auto classifier = Classifier::Create(runtime_->Classifier(request.classifier));
   if (!classifier.ok()) return fail(classifier.status());
   if (Status trained = classifier->Train(features, rows.truth, options); !trained.ok()) {
     return fail(trained);
@@ -186,9 +197,9 @@ Result<size_t> AffmapService::ActivateModel(int64_t id) {
   if (!file.ok()) return file.status();
   auto model = runtime_->LoadModel(*file);
   if (!model.ok()) {
-    return Status(ErrorCode::kConflict,
-                  "model " + std::to_string(id) + " does not fit this pipeline: " +
-                      model.status().message());
+    return Status(
+        ErrorCode::kConflict,
+        "model " + std::to_string(id) + " does not fit this pipeline: " + model.status().message());
   }
   auto all = store_->AllSegmentFeatures();
   if (!all.ok()) return all.status();
@@ -205,8 +216,8 @@ Result<size_t> AffmapService::ActivateModel(int64_t id) {
     auto probabilities = model->Predict(ToMatrix(feature_rows, cols));
     if (!probabilities.ok()) return probabilities.status();
     for (size_t i = 0; i < ids.size(); ++i) {
-      scores.push_back({ids[i], (*probabilities)[i],
-                        LabelEntropy((*probabilities)[i], config_.entropy_form)});
+      scores.push_back(
+          {ids[i], (*probabilities)[i], LabelEntropy((*probabilities)[i], config_.entropy_form)});
     }
   }
   if (Status updated = store_->UpdateScores(scores); !updated.ok()) return updated;

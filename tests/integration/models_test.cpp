@@ -23,6 +23,14 @@ class ModelsTest : public ::testing::Test {
   httplib::Result PostModel(const std::string& body) {
     return client_->Post("/v1/models", body, "application/json");
   }
+  /// Uploads the box scene into map and returns the map's segments (up to 1000).
+  json UploadBoxScene(const std::string& map) {
+    const BoxScene scene;
+    auto up = UploadScan(*client_, map, BoxScenePcd(scene, PcdEncoding::kBinary),
+                         BoxSceneMeta(scene, map));
+    EXPECT_TRUE(IsJson(up, 201, "scan_created.schema.json"));
+    return BodyJson(client_->Get(("/v1/maps/" + map + "/segments?limit=1000").c_str()));
+  }
   /// Polls the job until it ends (up to 5 minutes); its last state.
   json WaitForJob(int64_t id) {
     const auto deadline = std::chrono::steady_clock::now() + std::chrono::minutes(5);
@@ -53,14 +61,37 @@ TEST_F(ModelsTest, BadTrainingRequests) {
   EXPECT_TRUE(IsErrorAmong(PostModel("{}"), {400, 422}));  // no source
   EXPECT_TRUE(IsErrorAmong(PostModel(R"({"synthetic_seeds": "banana"})"), {400, 422}));
   EXPECT_TRUE(IsError(PostModel(R"({"maps": ["no-such-map"]})"), 404, "not_found"));
+  EXPECT_TRUE(IsError(PostModel(R"({"synthetic_seeds": "1", "classifier": "classifier_svm"})"),
+                      422, "invalid_value"));
+  EXPECT_TRUE(IsError(PostModel(R"({"synthetic_seeds": "1", "classifier": "Bad Name"})"), 400,
+                      "bad_request"));
+}
+
+// The boosted trees plugin trains through the same job and its model is used for uploads.
+TEST_F(ModelsTest, TrainsAndActivatesTheBoostedTreesClassifier) {
+  auto post = PostModel(
+      R"({"name": "trees", "synthetic_seeds": "3", "folds": 2, "classifier": "classifier_gbt",
+          "activate": true})");
+  ASSERT_TRUE(IsJson(post, 202, "job_accepted.schema.json"));
+  const json done = WaitForJob(BodyJson(post)["job"]["id"]);
+  ASSERT_EQ(done["state"], "succeeded") << done.dump();
+  const int64_t trained = done["result"]["model_id"];
+  const json model = BodyJson(client_->Get(("/v1/models/" + std::to_string(trained)).c_str()));
+  EXPECT_EQ(model["classifier"], "classifier_gbt") << model.dump();
+  EXPECT_TRUE(model["active"].get<bool>());
+  const json segments = UploadBoxScene("trees");
+  ASSERT_FALSE(segments["segments"].empty());
+  const json models = BodyJson(client_->Get("/v1/models"));
+  for (const auto& m : models["models"]) {
+    if (m["source"] != "embedded") continue;
+    auto back = client_->Post(("/v1/models/" + m["id"].dump() + "/activate").c_str(), "",
+                              "application/json");
+    EXPECT_TRUE(IsJson(back, 200, "model_activated.schema.json"));
+  }
 }
 
 TEST_F(ModelsTest, TrainActivateRescore) {
-  const BoxScene scene;
-  auto up = UploadScan(*client_, "models", BoxScenePcd(scene, PcdEncoding::kBinary),
-                       BoxSceneMeta(scene, "m"));
-  ASSERT_TRUE(IsJson(up, 201, "scan_created.schema.json"));
-  const json before = BodyJson(client_->Get("/v1/maps/models/segments?limit=1000"));
+  const json before = UploadBoxScene("models");
   ASSERT_FALSE(before["segments"].empty());
   const json models_before = BodyJson(client_->Get("/v1/models"));
   const int64_t embedded = models_before["active"];

@@ -89,6 +89,7 @@ export function initModelsTab(api, onActivated) {
     if (seeds) body.synthetic_seeds = seeds;
     if (folds) body.folds = Number(folds);
     if (l2 !== '') body.l2 = Number(l2);
+    body.classifier = document.getElementById('train-classifier').value;
     if (document.getElementById('train-use-map').checked && state.map) body.maps = [state.map];
     if (document.getElementById('train-activate').checked) body.activate = true;
     if (!body.synthetic_seeds && !body.maps) {

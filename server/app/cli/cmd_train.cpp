@@ -1,5 +1,7 @@
-// `affmap train --scenes DIR... --out MODEL [--folds K] [--l2 L]`: Table II from k-fold
-// cross-validation grouped by scene, then a model trained on every scene.
+// `affmap train --scenes DIR... --out MODEL [--folds K] [--classifier NAME] [--l2 L]
+// [--options JSON]`: Table II from k-fold cross-validation grouped by scene, then a model
+// trained on every scene.
+#include <charconv>
 #include <cstdio>
 #include <fstream>
 #include <iostream>
@@ -12,7 +14,29 @@
 namespace affmap::cli {
 namespace {
 
-const char* kUsage = "affmap train --scenes DIR... --out MODEL [--folds K] [--l2 LAMBDA] [--rows-csv FILE]";
+const char* kUsage =
+    "affmap train --scenes DIR... --out MODEL [--folds K] [--classifier classifier_logreg|"
+    "classifier_gbt] [--l2 LAMBDA] [--options JSON] [--rows-csv FILE] [--config FILE]";
+
+/// The classifier's training options: --options (a JSON object), then --l2 on top.
+Result<nlohmann::json> TrainingOptions(const ParsedArgs& parsed) {
+  nlohmann::json options = nlohmann::json::object();
+  if (auto text = parsed.value("options")) {
+    options = nlohmann::json::parse(*text, nullptr, /*allow_exceptions=*/false);
+    if (!options.is_object()) {
+      return Status(ErrorCode::kInvalidArgument, "--options must be a JSON object");
+    }
+  }
+  if (auto text = parsed.value("l2")) {
+    double l2 = 0;
+    const auto [end, error] = std::from_chars(text->data(), text->data() + text->size(), l2);
+    if (error != std::errc() || end != text->data() + text->size() || !(l2 >= 0)) {
+      return Status(ErrorCode::kInvalidArgument, "--l2 must be a number >= 0, not '" + *text + "'");
+    }
+    options["l2"] = l2;
+  }
+  return options;
+}
 
 ModelFile DescribeModel(const LabelledRows& rows, const Classifier& classifier,
                         const RobotProfile& profile) {
@@ -51,15 +75,21 @@ Status WriteRowsCsv(const std::string& path, const LabelledRows& rows,
 }  // namespace
 
 int RunTrain(const Args& args) {
-  auto parsed = ParsedArgs::Parse(args, {"scenes", "out", "folds", "l2", "rows-csv", "config"});
+  auto parsed = ParsedArgs::Parse(
+      args, {"scenes", "out", "folds", "classifier", "l2", "options", "rows-csv", "config"});
   if (!parsed.ok()) return UsageError("train", parsed.status().message(), kUsage);
   const auto scenes = parsed->values("scenes");
   const auto out = parsed->value("out");
   auto folds = parsed->integer("folds", 4);
   if (scenes.empty() || !out) return UsageError("train", "--scenes and --out are required", kUsage);
   if (!folds.ok()) return UsageError("train", folds.status().message(), kUsage);
-  double l2 = 1.0;
-  if (auto text = parsed->value("l2")) l2 = std::atof(text->c_str());
+  auto options = TrainingOptions(*parsed);
+  if (!options.ok()) return UsageError("train", options.status().message(), kUsage);
+  const std::string classifier_name = parsed->value("classifier").value_or("classifier_logreg");
+  const affmap_plugin_descriptor* descriptor = BuiltinClassifierDescriptor(classifier_name);
+  if (descriptor == nullptr) {
+    return UsageError("train", "unknown classifier '" + classifier_name + "'", kUsage);
+  }
 
   auto loaded_config = LoadPipelineConfig(*parsed);
   if (!loaded_config.ok()) return Failure("train", loaded_config.status());
@@ -70,12 +100,11 @@ int RunTrain(const Args& args) {
   if (!rows.ok()) return Failure("train", rows.status());
   std::fprintf(stderr, "%zu segments from %zu scenes, %zu features\n", rows->truth.size(),
                rows->scene_names.size(), rows->feature_names.size());
-  const nlohmann::json options = {{"l2", l2}};
 
   nlohmann::json metrics = nlohmann::json::object();
   if (*folds >= 2) {
     auto cv = CrossValidate(rows->features, rows->truth, rows->group, static_cast<int>(*folds),
-                            DefaultClassifierDescriptor(), options);
+                            descriptor, *options);
     if (!cv.ok()) return Failure("train", cv.status());
     std::printf("Table II: %lld-fold cross-validation by scene, %zu segments\n%s\n", *folds,
                 rows->truth.size(), FormatTable2(cv->table).c_str());
@@ -86,9 +115,9 @@ int RunTrain(const Args& args) {
       }
     }
   }
-  auto classifier = Classifier::Create(DefaultClassifierDescriptor());
+  auto classifier = Classifier::Create(descriptor);
   if (!classifier.ok()) return Failure("train", classifier.status());
-  if (Status trained = classifier->Train(rows->features, rows->truth, options); !trained.ok()) {
+  if (Status trained = classifier->Train(rows->features, rows->truth, *options); !trained.ok()) {
     return Failure("train", trained);
   }
   auto scene = LoadScene(*FindSceneFolders({scenes.front()})->begin());

@@ -2,7 +2,8 @@ affmap_add_test(learning_test
   SOURCES
     classifier_test.cpp
     cross_validation_test.cpp
+    gbt_plugin_test.cpp
     logreg_plugin_test.cpp
     metrics_test.cpp
     model_file_test.cpp
-  LIBS affmap_learning classifier_logreg)
+  LIBS affmap_learning classifier_logreg classifier_gbt)

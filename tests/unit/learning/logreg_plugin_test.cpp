@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "classifier_logreg/classifier_logreg.h"
+#include "raw_classifier.h"
 
 namespace affmap {
 namespace {
@@ -16,50 +17,11 @@ using nlohmann::json;
 
 double Sigmoid(double eta) { return 1.0 / (1.0 + std::exp(-eta)); }
 
-/// One plugin instance driven through the raw ABI.
-class RawClassifier {
+/// The logistic regression plugin through its raw ABI.
+class RawClassifier : public RawClassifierInstance {
  public:
-  explicit RawClassifier(const char* config = "{}") {
-    descriptor_ = classifier_logreg_descriptor();
-    instance_ = descriptor_->create(config, &error_);
-  }
-  ~RawClassifier() {
-    if (instance_ != nullptr) descriptor_->destroy(instance_);
-  }
-  bool created() const { return instance_ != nullptr; }
-  std::string error() const { return text_; }
-
-  /// Trains; returns the parameters, or null JSON with error() set.
-  json Train(const std::vector<float>& features, const std::vector<uint8_t>& targets, size_t rows,
-             size_t cols, size_t labels, const char* options = "{}") {
-    char* model = nullptr;
-    if (descriptor_->classifier->train(instance_, features.data(), targets.data(), rows, cols,
-                                       labels, options, &model, &error_) != 0) {
-      return nullptr;
-    }
-    json parameters = json::parse(model);
-    descriptor_->classifier->free_string(instance_, model);
-    return parameters;
-  }
-  bool Load(const json& parameters) {
-    return descriptor_->classifier->load(instance_, parameters.dump().c_str(), &error_) == 0;
-  }
-  /// rows x labels probabilities, or empty with error() set.
-  std::vector<float> Predict(const std::vector<float>& features, size_t rows, size_t cols,
-                             size_t labels) {
-    std::vector<float> out(rows * labels, -1.0f);
-    if (descriptor_->classifier->predict(instance_, features.data(), rows, cols, out.data(),
-                                         &error_) != 0) {
-      return {};
-    }
-    return out;
-  }
-
- private:
-  const affmap_plugin_descriptor* descriptor_ = nullptr;
-  void* instance_ = nullptr;
-  char text_[512] = {};
-  affmap_error error_{text_, sizeof(text_)};
+  explicit RawClassifier(const char* config = "{}")
+      : RawClassifierInstance(classifier_logreg_descriptor(), config) {}
 };
 
 TEST(LogregPluginTest, DescriptorIsAClassifierOfThisAbi) {

@@ -1,0 +1,90 @@
+#include "gbt_options.h"
+
+#include <functional>
+#include <limits>
+#include <map>
+#include <nlohmann/json.hpp>
+
+#include "classifier_checks.h"
+
+namespace affmap::gbt {
+namespace {
+
+using classifier::ReadBoundedInteger;
+using classifier::ReadBoundedNumber;
+using nlohmann::json;
+
+constexpr double kUnbounded = std::numeric_limits<double>::infinity();
+constexpr long long kLargestSeed = 1LL << 53;  // exact in a JSON number
+
+/// Reads one key's value into the options; false with a message naming the key.
+using OptionReader =
+    std::function<bool(const json& value, const std::string& key, BoostOptions*, std::string*)>;
+
+OptionReader Number(double BoostOptions::*member, double low, bool low_open, double high) {
+  return [=](const json& value, const std::string& key, BoostOptions* options, std::string* error) {
+    return ReadBoundedNumber(value, key, low, low_open, high, &(options->*member), error);
+  };
+}
+
+OptionReader TreeNumber(double TreeOptions::*member, double low, bool low_open, double high) {
+  return [=](const json& value, const std::string& key, BoostOptions* options, std::string* error) {
+    return ReadBoundedNumber(value, key, low, low_open, high, &(options->tree.*member), error);
+  };
+}
+
+template <typename Integer>
+OptionReader Count(Integer* (*field)(BoostOptions*), long long low, long long high) {
+  return [=](const json& value, const std::string& key, BoostOptions* options, std::string* error) {
+    long long number = 0;
+    if (!ReadBoundedInteger(value, key, low, high, &number, error)) return false;
+    *field(options) = static_cast<Integer>(number);
+    return true;
+  };
+}
+
+const std::map<std::string, OptionReader>& Readers() {
+  static const std::map<std::string, OptionReader> readers = {
+      {"num_trees", Count<int>([](BoostOptions* o) { return &o->num_trees; }, 1, 5000)},
+      {"max_depth", Count<int>([](BoostOptions* o) { return &o->tree.max_depth; }, 1, 12)},
+      {"max_bins", Count<int>([](BoostOptions* o) { return &o->max_bins; }, 2, 256)},
+      {"seed", Count<uint64_t>([](BoostOptions* o) { return &o->seed; }, 0, kLargestSeed)},
+      {"learning_rate", TreeNumber(&TreeOptions::learning_rate, 0, true, 1)},
+      {"l2", TreeNumber(&TreeOptions::l2, 0, false, kUnbounded)},
+      {"min_child_hessian", TreeNumber(&TreeOptions::min_child_hessian, 0, false, kUnbounded)},
+      {"min_split_gain", TreeNumber(&TreeOptions::min_split_gain, 0, false, kUnbounded)},
+      {"row_subsample", Number(&BoostOptions::row_subsample, 0, true, 1)},
+      {"column_subsample", Number(&BoostOptions::column_subsample, 0, true, 1)},
+  };
+  return readers;
+}
+
+}  // namespace
+
+bool ParseBoostOptions(const json& object, const BoostOptions& base, BoostOptions* out,
+                       std::string* error) {
+  if (!object.is_object()) return classifier::Refuse(error, "options must be a JSON object");
+  BoostOptions options = base;
+  for (const auto& [key, value] : object.items()) {
+    const auto reader = Readers().find(key);
+    if (reader == Readers().end()) return classifier::Refuse(error, "unknown option '" + key + "'");
+    if (!reader->second(value, key, &options, error)) return false;
+  }
+  *out = options;
+  return true;
+}
+
+json BoostOptionsToJson(const BoostOptions& options) {
+  return {{"num_trees", options.num_trees},
+          {"max_depth", options.tree.max_depth},
+          {"max_bins", options.max_bins},
+          {"seed", options.seed},
+          {"learning_rate", options.tree.learning_rate},
+          {"l2", options.tree.l2},
+          {"min_child_hessian", options.tree.min_child_hessian},
+          {"min_split_gain", options.tree.min_split_gain},
+          {"row_subsample", options.row_subsample},
+          {"column_subsample", options.column_subsample}};
+}
+
+}  // namespace affmap::gbt

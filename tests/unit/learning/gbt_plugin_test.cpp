@@ -1,0 +1,178 @@
+// The gradient-boosted trees plugin through its C ABI: a hand-computed stump, a non-linear
+// target a linear model cannot fit, model JSON round trips and hostile models, options and
+// input errors.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "classifier_gbt/classifier_gbt.h"
+#include "classifier_logreg/classifier_logreg.h"
+#include "raw_classifier.h"
+
+namespace affmap {
+namespace {
+
+double Sigmoid(double eta) { return 1.0 / (1.0 + std::exp(-eta)); }
+
+/// The boosted trees plugin through its raw ABI.
+class RawGbt : public RawClassifierInstance {
+ public:
+  explicit RawGbt(const char* config = "{}")
+      : RawClassifierInstance(classifier_gbt_descriptor(), config) {}
+};
+
+/// One tree of depth 1, unshrunk, unregularised, on every row and feature.
+constexpr const char* kOneStump =
+    R"({"num_trees": 1, "max_depth": 1, "learning_rate": 1, "l2": 0, "min_child_hessian": 0,
+        "row_subsample": 1, "column_subsample": 1})";
+
+/// Rows of two features near the corners of the unit square, labelled a XOR b.
+struct XorData {
+  std::vector<float> features;
+  std::vector<uint8_t> targets;
+  size_t rows = 0;
+};
+
+XorData MakeXor(size_t rows_per_corner, float jitter) {
+  XorData data;
+  for (size_t i = 0; i < rows_per_corner; ++i) {
+    const float offset = jitter * (static_cast<float>(i % 7) / 6.0f - 0.5f);
+    for (int corner = 0; corner < 4; ++corner) {
+      const int a = corner & 1, b = corner >> 1;
+      data.features.push_back(static_cast<float>(a) + offset);
+      data.features.push_back(static_cast<float>(b) - offset);
+      data.targets.push_back(static_cast<uint8_t>(a ^ b));
+      ++data.rows;
+    }
+  }
+  return data;
+}
+
+/// The share of rows whose probability falls on the side of 0.5 their target is on.
+double Accuracy(const std::vector<float>& probabilities, const std::vector<uint8_t>& targets) {
+  size_t right = 0;
+  for (size_t i = 0; i < targets.size(); ++i) right += (probabilities[i] >= 0.5f) == targets[i];
+  return static_cast<double>(right) / static_cast<double>(targets.size());
+}
+
+TEST(GbtPluginTest, DescriptorIsAClassifierOfThisAbi) {
+  const affmap_plugin_descriptor* descriptor = classifier_gbt_descriptor();
+  ASSERT_NE(descriptor, nullptr);
+  EXPECT_EQ(descriptor->abi_major, AFFMAP_ABI_MAJOR);
+  EXPECT_EQ(descriptor->kind, AFFMAP_PLUGIN_CLASSIFIER);
+  EXPECT_STREQ(descriptor->name, "classifier_gbt");
+  ASSERT_NE(descriptor->classifier, nullptr);
+}
+
+// x = {0, 1, 2, 3}, y = {0, 0, 1, 1}. The prior share is 1/2, so the base score is 0, every
+// p is 1/2, the gradients p - y are {1/2, 1/2, -1/2, -1/2} and the hessians p (1 - p) = 1/4.
+// Gain G^2 / H per side: the split at 1.5 gives 1 / 0.5 + 1 / 0.5 = 4, at 0.5 only
+// 0.25 / 0.25 + 0.25 / 0.75 = 4/3. The leaves are -G / H = -2 and +2.
+TEST(GbtPluginTest, OneStumpMatchesTheHandComputedSplitAndLeaves) {
+  RawGbt classifier;
+  const json parameters = classifier.Train({0, 1, 2, 3}, {0, 0, 1, 1}, 4, 1, 1, kOneStump);
+  ASSERT_FALSE(parameters.is_null()) << classifier.error();
+  EXPECT_DOUBLE_EQ(parameters["labels"][0]["base_score"].get<double>(), 0.0);
+  const json& tree = parameters["labels"][0]["trees"][0];
+  EXPECT_EQ(tree["feature"], json({0, -1, -1}));
+  EXPECT_FLOAT_EQ(tree["threshold"][0].get<float>(), 1.5f);
+  EXPECT_FLOAT_EQ(tree["value"][1].get<float>(), -2.0f);
+  EXPECT_FLOAT_EQ(tree["value"][2].get<float>(), 2.0f);
+  const std::vector<float> p = classifier.Predict({1.4f, 1.6f}, 2, 1, 1);
+  ASSERT_EQ(p.size(), 2u) << classifier.error();
+  EXPECT_NEAR(p[0], Sigmoid(-2.0), 1e-6);
+  EXPECT_NEAR(p[1], Sigmoid(2.0), 1e-6);
+}
+
+TEST(GbtPluginTest, LearnsXorWhichTheLogisticRegressionCannot) {
+  const XorData train = MakeXor(50, 0.2f);
+  const XorData test = MakeXor(9, 0.15f);
+  RawGbt trees;
+  ASSERT_FALSE(trees.Train(train.features, train.targets, train.rows, 2, 1).is_null())
+      << trees.error();
+  EXPECT_EQ(Accuracy(trees.Predict(test.features, test.rows, 2, 1), test.targets), 1.0);
+  RawClassifierInstance linear(classifier_logreg_descriptor(), "{}");
+  ASSERT_FALSE(linear.Train(train.features, train.targets, train.rows, 2, 1).is_null());
+  EXPECT_LE(Accuracy(linear.Predict(test.features, test.rows, 2, 1), test.targets), 0.75);
+}
+
+TEST(GbtPluginTest, LoadedModelPredictsExactlyAsTheTrainedOne) {
+  const XorData data = MakeXor(30, 0.2f);
+  RawGbt trained, loaded;
+  const json parameters = trained.Train(data.features, data.targets, data.rows, 2, 1);
+  ASSERT_TRUE(loaded.Load(parameters)) << loaded.error();
+  EXPECT_EQ(trained.Predict(data.features, data.rows, 2, 1),
+            loaded.Predict(data.features, data.rows, 2, 1));
+  EXPECT_EQ(parameters["options"]["num_trees"], 150);
+}
+
+TEST(GbtPluginTest, TheSeedFixesTheSampling) {
+  const XorData data = MakeXor(30, 0.2f);
+  RawGbt a, b, c;
+  const char* seed_one = R"({"num_trees": 5, "seed": 1})";
+  EXPECT_EQ(a.Train(data.features, data.targets, data.rows, 2, 1, seed_one),
+            b.Train(data.features, data.targets, data.rows, 2, 1, seed_one));
+  EXPECT_NE(
+      a.Train(data.features, data.targets, data.rows, 2, 1, seed_one),
+      c.Train(data.features, data.targets, data.rows, 2, 1, R"({"num_trees": 5, "seed": 2})"));
+}
+
+/// A trained stump's parameters with one tree array entry replaced.
+json StumpWith(const std::string& array, size_t node, const json& value) {
+  RawGbt classifier;
+  json parameters = classifier.Train({0, 1, 2, 3}, {0, 0, 1, 1}, 4, 1, 1, kOneStump);
+  parameters["labels"][0]["trees"][0][array][node] = value;
+  return parameters;
+}
+
+TEST(GbtPluginTest, HostileModelsAreRefusedWithTheOffendingNode) {
+  RawGbt classifier;
+  EXPECT_TRUE(classifier.Load(StumpWith("value", 1, -2.0)));
+  EXPECT_FALSE(classifier.Load(StumpWith("left", 0, 0)));  // a cycle: evaluation would not end
+  EXPECT_NE(classifier.error().find("node 0: left and right must index later nodes"),
+            std::string::npos)
+      << classifier.error();
+  EXPECT_FALSE(classifier.Load(StumpWith("right", 0, 3)));    // past the end
+  EXPECT_FALSE(classifier.Load(StumpWith("feature", 0, 1)));  // the model has one feature
+  EXPECT_NE(classifier.error().find("feature must be -1 (leaf) or a feature index"),
+            std::string::npos);
+  EXPECT_FALSE(classifier.Load(StumpWith("threshold", 0, "x")));
+  json short_array = StumpWith("value", 0, 0.0);
+  short_array["labels"][0]["trees"][0]["value"].erase(2);
+  EXPECT_FALSE(classifier.Load(short_array));
+  EXPECT_NE(classifier.error().find("as long as the others"), std::string::npos);
+  json other_kind = StumpWith("value", 0, 0.0);
+  other_kind["model"] = "logistic_regression";
+  EXPECT_FALSE(classifier.Load(other_kind));
+}
+
+TEST(GbtPluginTest, OptionsAreCheckedByName) {
+  EXPECT_FALSE(RawGbt(R"({"num_trees": 0})").created());
+  EXPECT_FALSE(RawGbt(R"({"row_subsample": 1.5})").created());
+  EXPECT_FALSE(RawGbt(R"({"bogus": 1})").created());
+  RawGbt classifier;
+  EXPECT_TRUE(classifier.Train({0, 1}, {0, 1}, 2, 1, 1, R"({"max_depth": 13})").is_null());
+  EXPECT_EQ(classifier.error(), "option max_depth must be an integer in [1, 12]");
+  EXPECT_TRUE(classifier.Train({0, 1}, {0, 1}, 2, 1, 1, R"({"learning_rate": 0})").is_null());
+  EXPECT_EQ(classifier.error(), "option learning_rate must be a finite number in (0, 1]");
+}
+
+TEST(GbtPluginTest, BadInputIsRefusedByTheSharedChecks) {
+  RawGbt six_labels(R"({"num_labels": 6})");
+  EXPECT_TRUE(six_labels.Train({0, 1}, {0, 1}, 2, 1, 1).is_null());
+  EXPECT_EQ(six_labels.error(), "the model has 1 labels, the host expects 6");
+  RawGbt classifier;
+  EXPECT_TRUE(classifier.Train({0, NAN}, {0, 1}, 2, 1, 1).is_null());
+  EXPECT_EQ(classifier.error(), "feature row 1, column 0 is NaN");
+  EXPECT_TRUE(classifier.Predict({0}, 1, 1, 1).empty());
+  EXPECT_EQ(classifier.error(), "no model: train or load one first");
+  ASSERT_FALSE(classifier.Train({0, 1, 2, 3}, {0, 0, 1, 1}, 4, 1, 1).is_null());
+  EXPECT_TRUE(classifier.Predict({0, 0}, 1, 2, 1).empty());
+  EXPECT_EQ(classifier.error(), "the model takes 1 features per row, got 2");
+}
+
+}  // namespace
+}  // namespace affmap
