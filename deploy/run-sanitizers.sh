@@ -7,21 +7,21 @@
 # it started: every report goes to a file in build-san/sanitizer-reports/.
 # The reliability suite (kill -9, disk full, concurrency, soak) is left to the Release build:
 # its timings and process kills are what it tests, not memory errors.
+# The test binaries are every one tests/CMakeLists.txt registers without NOT_SANITIZED, as the
+# configure step lists them in build-san/sanitized-tests.txt.
 # Environment: AFFMAP_SAN_BUILD_DIR (build-san), AFFMAP_JOBS (2), AFFMAP_SAN_TESTS (a
-# space-separated subset of the test binaries below).
+# space-separated subset of those binaries).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash deploy/install-deps.sh
 source deploy/clang-sanitizer-build.sh
 ensure_clang_sanitizers
 build_dir=${AFFMAP_SAN_BUILD_DIR:-build-san}
-all_tests=(core_test cloud_io_test grouping_test learning_test synth_test store_test map_test
-           schema_test schema_table2_test plugin_host_test fuzz_replay_test pipeline_test
-           service_test affmapd_api_test affmapd_data_test affmapd_lifecycle_test)
-read -r -a tests <<<"${AFFMAP_SAN_TESTS:-${all_tests[*]}}"
 
 start=$(date +%s)
 configure_clang_sanitizer_build "$build_dir"
+mapfile -t all_tests < <(grep -v '^$' "$build_dir/sanitized-tests.txt")
+read -r -a tests <<<"${AFFMAP_SAN_TESTS:-${all_tests[*]}}"
 known=$(cmake --build "$build_dir" --target help | sed -n 's/^\.\.\. \([A-Za-z0-9_]*\).*/\1/p')
 present=()
 for t in "${tests[@]}"; do

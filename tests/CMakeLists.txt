@@ -12,9 +12,14 @@ if(TARGET affmap_web)
     SKIP_RETURN_CODE 77 TIMEOUT 600 RUN_SERIAL TRUE LABELS browser)
 endif()
 
-# affmap_add_test(name SOURCES ... LIBS ...): one gtest binary, registered with CTest.
+# affmap_add_test(name SOURCES ... LIBS ... [NOT_SANITIZED]): one gtest binary, registered with
+# CTest. Every binary without NOT_SANITIZED is listed in <build>/sanitized-tests.txt, the list
+# deploy/run-sanitizers.sh runs under ASan + UBSan.
 function(affmap_add_test name)
-  cmake_parse_arguments(TEST "" "" "SOURCES;LIBS" ${ARGN})
+  cmake_parse_arguments(TEST "NOT_SANITIZED" "" "SOURCES;LIBS" ${ARGN})
+  if(NOT TEST_NOT_SANITIZED)
+    set_property(GLOBAL APPEND PROPERTY AFFMAP_SANITIZED_TESTS ${name})
+  endif()
   add_executable(${name} ${TEST_SOURCES})
   target_link_libraries(${name} PRIVATE ${TEST_LIBS} GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE
@@ -36,3 +41,6 @@ foreach(suite integration reliability fuzz/replay)
     add_subdirectory(${suite})
   endif()
 endforeach()
+get_property(sanitized_tests GLOBAL PROPERTY AFFMAP_SANITIZED_TESTS)
+list(JOIN sanitized_tests "\n" sanitized_lines)
+file(WRITE ${CMAKE_BINARY_DIR}/sanitized-tests.txt "${sanitized_lines}\n")

@@ -15,7 +15,8 @@ constexpr int kDirections[4][2] = {{1, 0}, {0, 1}, {-1, 0}, {0, -1}};  // front,
 SegmentRole RoleOf(const SegmentStats& s, const HypothesisConfig& config) {
   if (s.max.z() < config.ignore_below_z_m) return SegmentRole::kFloor;
   if (s.horizontal() && s.centroid.z() < config.floor_max_z_m) return SegmentRole::kFloor;
-  const bool vertical = std::abs(s.pca_normal.z()) < 0.2f && s.eigenvalues(2) < 0.1f * s.eigenvalues(1);
+  const bool vertical =
+      std::abs(s.pca_normal.z()) < 0.2f && s.eigenvalues(2) < 0.1f * s.eigenvalues(1);
   const float span_z = s.max.z() - s.min.z();
   if (vertical && (s.max.z() > config.wall_min_top_z_m || span_z > config.wall_min_span_z_m)) {
     return SegmentRole::kWall;
@@ -33,35 +34,32 @@ struct UnionFind {
   void Join(int a, int b) { parent[Find(a)] = Find(b); }
 };
 
-/// Which segments occupy each voxel.
+/// One segment's presence in a voxel: the segment and the mean of its points there.
+struct CellEntry {
+  uint32_t segment = 0;
+  Eigen::Vector3f mean;
+};
+
+/// Which segments occupy each voxel, and where their points lie in it.
 class OccupancyGrid {
  public:
   explicit OccupancyGrid(const std::vector<SegmentVoxel>& voxels) {
     for (const SegmentVoxel& v : voxels) {
-      const int64_t key = VoxelKey(v.cell.x(), v.cell.y(), v.cell.z());
-      auto& list = cells_[key];
-      if (std::find(list.begin(), list.end(), v.segment) == list.end()) {
-        list.push_back(v.segment);
-        means_[key].push_back(v.mean);
-      }
+      auto& entries = cells_[VoxelKey(v.cell.x(), v.cell.y(), v.cell.z())];
+      const bool listed = std::any_of(entries.begin(), entries.end(),
+                                      [&](const CellEntry& e) { return e.segment == v.segment; });
+      if (!listed) entries.push_back({v.segment, v.mean});
     }
   }
-  /// Mean point of each segment in a cell, in the order of At (empty when none).
-  const std::vector<Eigen::Vector3f>& MeansAt(const Eigen::Vector3i& c) const {
-    auto it = means_.find(VoxelKey(c.x(), c.y(), c.z()));
-    return it == means_.end() ? empty_means_ : it->second;
-  }
-  /// Segments in a cell (empty when none).
-  const std::vector<uint32_t>& At(const Eigen::Vector3i& c) const {
+  /// The segments in a cell (empty when none).
+  const std::vector<CellEntry>& At(const Eigen::Vector3i& c) const {
     auto it = cells_.find(VoxelKey(c.x(), c.y(), c.z()));
     return it == cells_.end() ? empty_ : it->second;
   }
 
  private:
-  std::unordered_map<int64_t, std::vector<uint32_t>> cells_;
-  std::unordered_map<int64_t, std::vector<Eigen::Vector3f>> means_;
-  std::vector<uint32_t> empty_;
-  std::vector<Eigen::Vector3f> empty_means_;
+  std::unordered_map<int64_t, std::vector<CellEntry>> cells_;
+  std::vector<CellEntry> empty_;
 };
 
 std::vector<std::pair<uint32_t, uint32_t>> AdjacentPairs(const std::vector<SegmentVoxel>& voxels,
@@ -72,7 +70,8 @@ std::vector<std::pair<uint32_t, uint32_t>> AdjacentPairs(const std::vector<Segme
     for (int dz = -1; dz <= 1; ++dz)
       for (int dy = -1; dy <= 1; ++dy)
         for (int dx = -1; dx <= 1; ++dx) {
-          for (uint32_t other : grid.At(v.cell + Eigen::Vector3i(dx, dy, dz))) {
+          for (const CellEntry& entry : grid.At(v.cell + Eigen::Vector3i(dx, dy, dz))) {
+            const uint32_t other = entry.segment;
             if (other <= v.segment) continue;
             const uint64_t key = (static_cast<uint64_t>(v.segment) << 32) | other;
             if (seen.insert(key).second) pairs.emplace_back(v.segment, other);
@@ -85,7 +84,8 @@ std::vector<std::pair<uint32_t, uint32_t>> AdjacentPairs(const std::vector<Segme
 /// True when b stands entirely above a: b starts at a's top (within tolerance) and rises over
 /// it. Over a horizontal surface the rise is measured from the surface's plane (its centroid
 /// height), so that thin things lying on it (a book, a lid) count as above it.
-bool StandsAbove(const SegmentStats& a, const SegmentStats& b, float tolerance, float surface_step_m) {
+bool StandsAbove(const SegmentStats& a, const SegmentStats& b, float tolerance,
+                 float surface_step_m) {
   if (b.min.z() < a.max.z() - tolerance) return false;
   if (b.max.z() > a.max.z() + tolerance) return true;
   return a.horizontal() && b.centroid.z() > a.centroid.z() + surface_step_m;
@@ -94,7 +94,8 @@ bool StandsAbove(const SegmentStats& a, const SegmentStats& b, float tolerance, 
 /// +1 when b stands entirely above a, -1 when a stands entirely above b, 0 otherwise. Two
 /// horizontal surfaces whose heights differ by more than surface_step_m are stacked (a book on a
 /// table, a table top over a box under it), however thin the upper one.
-int StackOrder(const SegmentStats& a, const SegmentStats& b, float tolerance, float surface_step_m) {
+int StackOrder(const SegmentStats& a, const SegmentStats& b, float tolerance,
+               float surface_step_m) {
   if (a.horizontal() && b.horizontal()) {
     const float step_m = b.centroid.z() - a.centroid.z();
     if (std::abs(step_m) > surface_step_m) return step_m > 0 ? 1 : -1;
@@ -113,35 +114,31 @@ bool PassesThroughSurface(const SegmentStats& surface, const SegmentStats& other
   return other.min.z() < plane_z - tolerance && other.max.z() > plane_z + tolerance;
 }
 
-/// A thin vertical part (a leg, a post) whose top ends just under a horizontal surface and
-/// whose position lies within that surface's extent: the surface's top hides the leg's upper
-/// end, so the two are rarely adjacent in the data, yet they are one object.
-bool IsLegUnder(const SegmentStats& leg, const SegmentStats& surface) {
-  if (!surface.horizontal() || leg.horizontal()) return false;
-  const float l0 = std::max(leg.eigenvalues(0), 1e-9f);
-  const bool linear = (leg.eigenvalues(0) - leg.eigenvalues(1)) / l0 > 0.6f &&
-                      std::abs(leg.eigenvectors.col(0).z()) > 0.8f;
-  if (!linear || leg.width_m() > 0.12f) return false;
-  // A leg reaches down through the lower half of the surface's height, towards the floor: a
-  // chair's back post under a table's edge starts at the seat, higher up.
-  const float lowest_z_m = std::min(surface.min.z() - 0.1f, 0.5f * surface.min.z());
-  const bool just_under = leg.max.z() <= surface.max.z() && leg.max.z() >= surface.min.z() - 0.12f &&
-                          leg.min.z() < lowest_z_m;
-  const float margin = 0.05f;
-  const bool inside = leg.centroid.x() > surface.min.x() - margin &&
-                      leg.centroid.x() < surface.max.x() + margin &&
-                      leg.centroid.y() > surface.min.y() - margin &&
-                      leg.centroid.y() < surface.max.y() + margin;
-  return just_under && inside;
-}
-
 /// True for a piece of a bar: linear, at most max_width_m across, its long axis vertical (within
 /// acos(0.8)) when vertical is set, horizontal (within asin(0.3)) otherwise.
 bool IsBarPiece(const SegmentStats& s, float max_width_m, bool vertical) {
   const float l0 = std::max(s.eigenvalues(0), 1e-9f);
   const float axis_z = std::abs(s.eigenvectors.col(0).z());
-  const bool linear = (s.eigenvalues(0) - s.eigenvalues(1)) / l0 > 0.6f && s.width_m() <= max_width_m;
+  const bool linear =
+      (s.eigenvalues(0) - s.eigenvalues(1)) / l0 > 0.6f && s.width_m() <= max_width_m;
   return linear && (vertical ? axis_z > 0.8f : axis_z < 0.3f);
+}
+
+/// A thin vertical part (a leg, a post) whose top ends just under a horizontal surface and
+/// whose position lies within that surface's extent: the surface's top hides the leg's upper
+/// end, so the two are rarely adjacent in the data, yet they are one object.
+bool IsLegUnder(const SegmentStats& leg, const SegmentStats& surface) {
+  if (!surface.horizontal() || leg.horizontal() || !IsBarPiece(leg, 0.12f, true)) return false;
+  // A leg reaches down through the lower half of the surface's height, towards the floor: a
+  // chair's back post under a table's edge starts at the seat, higher up.
+  const float lowest_z_m = std::min(surface.min.z() - 0.1f, 0.5f * surface.min.z());
+  const bool just_under = leg.max.z() <= surface.max.z() &&
+                          leg.max.z() >= surface.min.z() - 0.12f && leg.min.z() < lowest_z_m;
+  const float margin = 0.05f;
+  const bool inside =
+      leg.centroid.x() > surface.min.x() - margin && leg.centroid.x() < surface.max.x() + margin &&
+      leg.centroid.y() > surface.min.y() - margin && leg.centroid.y() < surface.max.y() + margin;
+  return just_under && inside;
 }
 
 /// True when a vertical bar stands on the rim of a horizontal surface and rises over it: a
@@ -176,7 +173,8 @@ struct Footprint {
 /// objects in a segment, depth-edge outliers). Reorders values.
 std::pair<float, float> TrimmedRange(std::vector<float>& values, float trim_fraction) {
   const size_t n = values.size();
-  const size_t cut = std::min((n - 1) / 2, static_cast<size_t>(trim_fraction * static_cast<float>(n)));
+  const size_t cut =
+      std::min((n - 1) / 2, static_cast<size_t>(trim_fraction * static_cast<float>(n)));
   std::nth_element(values.begin(), values.begin() + cut, values.end());
   const float low = values[cut];
   std::nth_element(values.begin(), values.begin() + (n - 1 - cut), values.end());
@@ -189,10 +187,10 @@ Footprint MinimalRectangle(const std::vector<Eigen::Vector2f>& points, float tri
   if (points.empty()) return Footprint{};
   Footprint best{INFINITY, INFINITY};
   float best_area = INFINITY;
+  std::vector<float> along(points.size()), across(points.size());
   for (int step = 0; step < 30; ++step) {
     const float yaw = static_cast<float>(step * M_PI / 60.0);  // 0 .. 87 degrees
     const Eigen::Vector2f axis(std::cos(yaw), std::sin(yaw)), normal(-axis.y(), axis.x());
-    std::vector<float> along(points.size()), across(points.size());
     for (size_t i = 0; i < points.size(); ++i) {
       along[i] = points[i].dot(axis);
       across[i] = points[i].dot(normal);
@@ -212,8 +210,12 @@ class HypothesisBuilder {
  public:
   HypothesisBuilder(const affmap_segmented_view& view, const std::vector<SegmentStats>& stats,
                     const ProfileLimits& limits, const HypothesisConfig& config)
-      : view_(view), stats_(stats), limits_(limits), config_(config),
-        voxels_(VoxeliseSegments(view, config.voxel_m)), grid_(voxels_) {}
+      : view_(view),
+        stats_(stats),
+        limits_(limits),
+        config_(config),
+        voxels_(VoxeliseSegments(view, config.voxel_m)),
+        grid_(voxels_) {}
 
   ViewHypotheses Build() {
     out_.roles.resize(stats_.size());
@@ -250,7 +252,8 @@ class HypothesisBuilder {
           PassesThroughSurface(stats_[b], stats_[a], tolerance)) {
         continue;
       }
-      const int order = StackOrder(stats_[a], stats_[b], config_.stack_tolerance_m, config_.surface_step_m);
+      const int order =
+          StackOrder(stats_[a], stats_[b], config_.stack_tolerance_m, config_.surface_step_m);
       if (order == 0) {
         components.Join(a, b);
         continue;
@@ -313,45 +316,47 @@ class HypothesisBuilder {
         object.z_min_m = std::min(object.z_min_m, stats_[s].min.z());
         object.z_max_m = std::max(object.z_max_m, stats_[s].max.z());
       }
-      const Footprint footprint = MinimalRectangle(footprint_points[o], config_.footprint_trim_fraction);
+      const Footprint footprint =
+          MinimalRectangle(footprint_points[o], config_.footprint_trim_fraction);
       object.footprint_long_m = footprint.long_m;
       object.footprint_short_m = footprint.short_m;
     }
   }
 
-  /// True when the cell holds a segment of another object that may block object o (walls only
-  /// when walls_block: nothing rests on a box from a wall beside it).
+  /// True when segment s belongs to an object that may block object o: not the floor, not o,
+  /// its supporters or its load, and a wall only when walls_block (nothing rests on a box from
+  /// a wall beside it).
+  bool MayBlock(int o, uint32_t s, bool walls_block) const {
+    const SegmentRole role = out_.roles[s];
+    if (role == SegmentRole::kFloor || (!walls_block && role == SegmentRole::kWall)) return false;
+    const int other = out_.segment_object[s];
+    return other != o && !supporters_[o].count(other) && !load_[o].count(other);
+  }
+
+  /// True when the cell's centre lies in the floor band where nothing counts as a blocker.
+  bool InIgnoredBand(const Eigen::Vector3i& cell) const {
+    return (cell.z() + 0.5f) * config_.voxel_m < config_.ignore_below_z_m;
+  }
+
+  /// True when the cell, above the ignored floor band, holds a segment that may block object o.
   bool Blocks(int o, const Eigen::Vector3i& cell, bool walls_block = true) const {
-    if ((cell.z() + 0.5f) * config_.voxel_m < config_.ignore_below_z_m) return false;
-    for (uint32_t s : grid_.At(cell)) {
-      if (out_.roles[s] == SegmentRole::kFloor) continue;
-      if (!walls_block && out_.roles[s] == SegmentRole::kWall) continue;
-      const int other = out_.segment_object[s];
-      if (other == o || supporters_[o].count(other) || load_[o].count(other)) continue;
-      return true;
-    }
-    return false;
+    if (InIgnoredBand(cell)) return false;
+    const auto& entries = grid_.At(cell);
+    return std::any_of(entries.begin(), entries.end(),
+                       [&](const CellEntry& e) { return MayBlock(o, e.segment, walls_block); });
   }
 
   /// True when the cell `above` holds another object (not a supporter, its load or a wall)
   /// whose points lie over object o's points in `cell`, within half a voxel horizontally. The
   /// voxel grid alone would put a table edge 1 cm beside a chair's back over the chair.
   bool BlocksOverhead(int o, const Eigen::Vector3i& cell, const Eigen::Vector3i& above) const {
-    if (!Blocks(o, above, false)) return false;
+    if (InIgnoredBand(above)) return false;
     const float radius_m = 0.5f * config_.voxel_m;
-    const auto& own_segments = grid_.At(cell);
-    const auto& own_means = grid_.MeansAt(cell);
-    const auto& segments = grid_.At(above);
-    const auto& means = grid_.MeansAt(above);
-    for (size_t i = 0; i < segments.size(); ++i) {
-      const int other = out_.segment_object[segments[i]];
-      if (out_.roles[segments[i]] != SegmentRole::kMovable || other == o ||
-          supporters_[o].count(other) || load_[o].count(other)) {
-        continue;
-      }
-      for (size_t j = 0; j < own_segments.size(); ++j) {
-        if (out_.segment_object[own_segments[j]] != o) continue;
-        if ((means[i].head<2>() - own_means[j].head<2>()).norm() <= radius_m) return true;
+    for (const CellEntry& blocker : grid_.At(above)) {
+      if (!MayBlock(o, blocker.segment, false)) continue;
+      for (const CellEntry& own : grid_.At(cell)) {
+        if (out_.segment_object[own.segment] != o) continue;
+        if ((blocker.mean.head<2>() - own.mean.head<2>()).norm() <= radius_m) return true;
       }
     }
     return false;
@@ -363,30 +368,24 @@ class HypothesisBuilder {
   /// and one 0.12 m away come out on the right sides of a 0.10 m clearance.
   float GapAlong(int o, const Eigen::Vector3i& cell, const Eigen::Vector3i& moved,
                  const Eigen::Vector2f& u) const {
-    if (!Blocks(o, moved)) return INFINITY;
-    const auto& own_segments = grid_.At(cell);
-    const auto& own_means = grid_.MeansAt(cell);
+    if (InIgnoredBand(moved)) return INFINITY;
     float front_m = -INFINITY;  // the object's leading point in the cell along u
-    for (size_t j = 0; j < own_segments.size(); ++j) {
-      if (out_.segment_object[own_segments[j]] == o) front_m = std::max(front_m, own_means[j].head<2>().dot(u));
+    for (const CellEntry& own : grid_.At(cell)) {
+      if (out_.segment_object[own.segment] == o)
+        front_m = std::max(front_m, own.mean.head<2>().dot(u));
     }
-    const auto& segments = grid_.At(moved);
-    const auto& means = grid_.MeansAt(moved);
     float gap_m = INFINITY;
-    for (size_t i = 0; i < segments.size(); ++i) {
-      const uint32_t s = segments[i];
-      const int other = out_.segment_object[s];
-      if (out_.roles[s] == SegmentRole::kFloor || other == o || supporters_[o].count(other) ||
-          load_[o].count(other)) {
-        continue;
+    for (const CellEntry& blocker : grid_.At(moved)) {
+      if (MayBlock(o, blocker.segment, true)) {
+        gap_m = std::min(gap_m, blocker.mean.head<2>().dot(u) - front_m);
       }
-      gap_m = std::min(gap_m, means[i].head<2>().dot(u) - front_m);
     }
     return gap_m;
   }
 
   void MeasurePushes(int o, ObjectHypothesis& object) {
-    const int steps = std::max(1, static_cast<int>(std::lround(limits_.block_clearance_m / config_.voxel_m)));
+    const int steps =
+        std::max(1, static_cast<int>(std::lround(limits_.block_clearance_m / config_.voxel_m)));
     const int above_steps = static_cast<int>(std::lround(config_.above_search_m / config_.voxel_m));
     const int top_cell = static_cast<int>(std::floor(object.z_max_m / config_.voxel_m));
     for (int d = 0; d < 4; ++d) {
@@ -394,16 +393,18 @@ class HypothesisBuilder {
       float first_hit_m = limits_.block_clearance_m + config_.voxel_m;
       int hits = 0, hits_above = 0;
       for (const Eigen::Vector3i& cell : object_cells_[o]) {
-        if ((cell.z() + 0.5f) * config_.voxel_m < config_.ignore_below_z_m) continue;
+        if (InIgnoredBand(cell)) continue;
         for (int k = 1; k <= steps + 1; ++k) {
-          const Eigen::Vector3i moved = cell + Eigen::Vector3i(k * kDirections[d][0], k * kDirections[d][1], 0);
+          const Eigen::Vector3i moved =
+              cell + Eigen::Vector3i(k * kDirections[d][0], k * kDirections[d][1], 0);
           const float gap_m = GapAlong(o, cell, moved, u);
           if (gap_m <= limits_.block_clearance_m) {
             ++hits;
             first_hit_m = std::min(first_hit_m, std::max(gap_m, 0.f));
           }
           if (k > steps || cell.z() < top_cell - 1) continue;
-          for (int j = 1; j <= above_steps; ++j) hits_above += Blocks(o, moved + Eigen::Vector3i(0, 0, j));
+          for (int j = 1; j <= above_steps; ++j)
+            hits_above += Blocks(o, moved + Eigen::Vector3i(0, 0, j));
         }
       }
       object.push_hits[d] = hits;
@@ -413,10 +414,12 @@ class HypothesisBuilder {
   }
 
   void MeasureLift(int o, ObjectHypothesis& object) {
-    const int steps = std::max(1, static_cast<int>(std::lround(limits_.lift_clearance_m / config_.voxel_m)));
+    const int steps =
+        std::max(1, static_cast<int>(std::lround(limits_.lift_clearance_m / config_.voxel_m)));
     int hits = 0;
     for (const Eigen::Vector3i& cell : object_cells_[o]) {
-      for (int k = 1; k <= steps; ++k) hits += BlocksOverhead(o, cell, cell + Eigen::Vector3i(0, 0, k));
+      for (int k = 1; k <= steps; ++k)
+        hits += BlocksOverhead(o, cell, cell + Eigen::Vector3i(0, 0, k));
     }
     object.lift_hits = hits + static_cast<int>(load_[o].size());
   }
@@ -433,10 +436,13 @@ class HypothesisBuilder {
   }
 
   void ApplyRules(ObjectHypothesis& object) const {
-    const bool reach = object.z_max_m >= limits_.reach_min_z_m && object.z_min_m <= limits_.reach_max_z_m;
+    const bool reach =
+        object.z_max_m >= limits_.reach_min_z_m && object.z_min_m <= limits_.reach_max_z_m;
     for (int d = 0; d < 4; ++d) object.rule[d] = reach && object.push_hits[d] == 0;
-    const float height = object.z_max_m - std::max(0.f, object.z_min_m - limits_.support_tolerance_m);
-    object.rule[4] = object.lift_hits == 0 && object.footprint_long_m <= limits_.lift_max_footprint_m &&
+    const float height =
+        object.z_max_m - std::max(0.f, object.z_min_m - limits_.support_tolerance_m);
+    object.rule[4] = object.lift_hits == 0 &&
+                     object.footprint_long_m <= limits_.lift_max_footprint_m &&
                      height <= limits_.lift_max_height_m;
     object.rule[5] = object.thin_parts > 0;
   }

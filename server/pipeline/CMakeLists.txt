@@ -12,6 +12,7 @@ add_library(affmap_pipeline STATIC
   affordance_model.cpp
   feature_extractor.cpp
   labelled_rows.cpp
+  model_evaluation.cpp
   pipeline_config_json.cpp
   scene_prediction.cpp
   view_pipeline.cpp

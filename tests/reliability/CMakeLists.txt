@@ -14,10 +14,15 @@ target_include_directories(affmap_rtest_support PUBLIC
   ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_SOURCE_DIR}/tests/integration)
 target_link_libraries(affmap_rtest_support PUBLIC affmap_itest_support SQLite::SQLite3)
 
-affmap_add_test(affmapd_crash_test SOURCES crash_consistency_test.cpp LIBS affmap_rtest_support)
-affmap_add_test(affmapd_bad_input_test SOURCES bad_input_test.cpp LIBS affmap_rtest_support)
-affmap_add_test(affmapd_concurrency_test SOURCES concurrency_test.cpp LIBS affmap_rtest_support)
-affmap_add_test(affmapd_disk_full_test SOURCES disk_full_test.cpp LIBS affmap_rtest_support)
+# NOT_SANITIZED: their timings and process kills are what they test, not memory errors.
+affmap_add_test(affmapd_crash_test SOURCES crash_consistency_test.cpp LIBS affmap_rtest_support
+                NOT_SANITIZED)
+affmap_add_test(affmapd_bad_input_test SOURCES bad_input_test.cpp LIBS affmap_rtest_support
+                NOT_SANITIZED)
+affmap_add_test(affmapd_concurrency_test SOURCES concurrency_test.cpp LIBS affmap_rtest_support
+                NOT_SANITIZED)
+affmap_add_test(affmapd_disk_full_test SOURCES disk_full_test.cpp LIBS affmap_rtest_support
+                NOT_SANITIZED)
 
 # The soak client: deploy/run-soak.sh runs it for 10 minutes with the 10 % RSS bound after a
 # 2-minute warm-up. CI runs a 45-second smoke of the same mixed load (uploads, deletes, label

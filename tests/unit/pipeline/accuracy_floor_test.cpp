@@ -8,10 +8,9 @@
 #include <filesystem>
 #include <sstream>
 
-#include "learning/metrics.h"
 #include "pipeline/affordance_model.h"
 #include "pipeline/labelled_rows.h"
-#include "pipeline/scene_prediction.h"
+#include "pipeline/model_evaluation.h"
 
 namespace affmap {
 namespace {
@@ -26,23 +25,16 @@ struct AccuracyFloor {
   double min_weighted_recall = 0;
 };
 
-/// Table II of the default model on every scene folder under root.
+/// Table II of the default model on every scene folder under root, as `affmap eval` makes it.
 Result<Table2> DefaultModelTable(const fs::path& root) {
   auto folders = FindSceneFolders({root});
   if (!folders.ok()) return folders.status();
-  ScenePredictionOptions options;
-  FeatureExtractor extractor;
-  if (Status added = AddBuiltinFeatures(extractor, options.pipeline); !added.ok()) return added;
   auto model_file = EmbeddedDefaultModel();
   if (!model_file.ok()) return model_file.status();
-  auto model = AffordanceModel::Create(*model_file, extractor.feature_names());
-  if (!model.ok()) return model.status();
   std::ostringstream progress;
-  auto rows = BuildLabelledRows(*folders, extractor, options.pipeline, progress);
-  if (!rows.ok()) return rows.status();
-  auto probabilities = model->Predict(rows->features);
-  if (!probabilities.ok()) return probabilities.status();
-  return ComputeTable2(rows->truth, *probabilities);
+  auto evaluation = EvaluateModel(*folders, *model_file, PipelineConfig{}, progress);
+  if (!evaluation.ok()) return evaluation.status();
+  return evaluation->table;
 }
 
 class AccuracyFloorTest : public ::testing::TestWithParam<AccuracyFloor> {};
