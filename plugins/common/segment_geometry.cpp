@@ -75,11 +75,6 @@ std::vector<SegmentStats> ComputeSegmentStats(const affmap_segmented_view& view)
   return stats;
 }
 
-int64_t VoxelKey(int x, int y, int z) {
-  constexpr int64_t kOffset = 1 << 20, kMask = (1 << 21) - 1;
-  return (((x + kOffset) & kMask) << 42) | (((y + kOffset) & kMask) << 21) | ((z + kOffset) & kMask);
-}
-
 Eigen::Vector3i VoxelOf(const Eigen::Vector3f& p, float resolution_m) {
   return {static_cast<int>(std::floor(p.x() / resolution_m)),
           static_cast<int>(std::floor(p.y() / resolution_m)),
@@ -118,9 +113,23 @@ std::vector<std::vector<SegmentNeighbour>> FindNeighbourSegments(
     const Eigen::Vector3i b = VoxelOf(voxels[v].mean, threshold_m);
     buckets[VoxelKey(b.x(), b.y(), b.z())].push_back(v);
   }
-  std::vector<std::map<uint32_t, float>> nearest(num_segments);
+  // Per segment a (voxels come grouped by segment), the nearest squared distance to each later
+  // segment in a dense scratch row, flushed into nearest when the next segment starts.
+  std::vector<std::vector<std::pair<uint32_t, float>>> nearest(num_segments);
+  std::vector<float> best_d2(num_segments, INFINITY);
+  std::vector<uint32_t> touched;
+  const auto flush = [&](uint32_t a) {
+    std::sort(touched.begin(), touched.end());
+    for (uint32_t b : touched) {
+      nearest[a].emplace_back(b, best_d2[b]);
+      best_d2[b] = INFINITY;
+    }
+    touched.clear();
+  };
   const float threshold2 = threshold_m * threshold_m;
-  for (const SegmentVoxel& voxel : voxels) {
+  for (size_t v = 0; v < voxels.size(); ++v) {
+    const SegmentVoxel& voxel = voxels[v];
+    if (v > 0 && voxels[v - 1].segment != voxel.segment) flush(voxels[v - 1].segment);
     const Eigen::Vector3i b = VoxelOf(voxel.mean, threshold_m);
     for (int dz = -1; dz <= 1; ++dz)
       for (int dy = -1; dy <= 1; ++dy)
@@ -132,11 +141,12 @@ std::vector<std::vector<SegmentNeighbour>> FindNeighbourSegments(
             if (o.segment <= voxel.segment) continue;
             const float d2 = (o.mean - voxel.mean).squaredNorm();
             if (d2 > threshold2) continue;
-            auto [entry, inserted] = nearest[voxel.segment].try_emplace(o.segment, d2);
-            if (!inserted) entry->second = std::min(entry->second, d2);
+            if (best_d2[o.segment] == INFINITY) touched.push_back(o.segment);
+            best_d2[o.segment] = std::min(best_d2[o.segment], d2);
           }
         }
   }
+  if (!voxels.empty()) flush(voxels.back().segment);
   std::vector<std::vector<SegmentNeighbour>> neighbours(num_segments);
   for (uint32_t a = 0; a < num_segments; ++a) {
     for (const auto& [b, d2] : nearest[a]) {
@@ -145,8 +155,9 @@ std::vector<std::vector<SegmentNeighbour>> FindNeighbourSegments(
     }
   }
   for (auto& list : neighbours) {
-    std::sort(list.begin(), list.end(),
-              [](const SegmentNeighbour& x, const SegmentNeighbour& y) { return x.segment < y.segment; });
+    std::sort(list.begin(), list.end(), [](const SegmentNeighbour& x, const SegmentNeighbour& y) {
+      return x.segment < y.segment;
+    });
   }
   return neighbours;
 }

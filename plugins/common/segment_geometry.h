@@ -15,11 +15,13 @@ namespace affmap::plugins {
 struct SegmentStats {
   int num_points = 0;
   Eigen::Vector3f centroid = Eigen::Vector3f::Zero();
-  Eigen::Vector3f eigenvalues = Eigen::Vector3f::Zero();   ///< covariance, descending (m^2)
-  Eigen::Matrix3f eigenvectors = Eigen::Matrix3f::Identity(); ///< columns match eigenvalues
-  Eigen::Vector3f pca_normal = Eigen::Vector3f::UnitZ();    ///< smallest eigenvector, facing the sensor
-  Eigen::Vector3f mean_normal = Eigen::Vector3f::UnitZ();   ///< mean of point normals (unit), or pca_normal
-  Eigen::Vector3f min = Eigen::Vector3f::Zero();            ///< axis-aligned bounds
+  Eigen::Vector3f eigenvalues = Eigen::Vector3f::Zero();       ///< covariance, descending (m^2)
+  Eigen::Matrix3f eigenvectors = Eigen::Matrix3f::Identity();  ///< columns match eigenvalues
+  Eigen::Vector3f pca_normal =
+      Eigen::Vector3f::UnitZ();  ///< smallest eigenvector, facing the sensor
+  Eigen::Vector3f mean_normal =
+      Eigen::Vector3f::UnitZ();                   ///< mean of point normals (unit), or pca_normal
+  Eigen::Vector3f min = Eigen::Vector3f::Zero();  ///< axis-aligned bounds
   Eigen::Vector3f max = Eigen::Vector3f::Zero();
 
   /// Extent along the second principal axis, sqrt(12 lambda_1): a part's width (metres).
@@ -34,8 +36,13 @@ Eigen::Vector3f SegmentPoint(const affmap_segmented_view& view, uint32_t index);
 /// Statistics of every segment of the view.
 std::vector<SegmentStats> ComputeSegmentStats(const affmap_segmented_view& view);
 
-/// Integer voxel coordinates packed into one key (21 bits per axis).
-int64_t VoxelKey(int x, int y, int z);
+/// Integer voxel coordinates packed into one key (21 bits per axis). Inline: the context
+/// features look keys up millions of times per view.
+inline int64_t VoxelKey(int x, int y, int z) {
+  constexpr int64_t kOffset = 1 << 20, kMask = (1 << 21) - 1;
+  return (((x + kOffset) & kMask) << 42) | (((y + kOffset) & kMask) << 21) |
+         ((z + kOffset) & kMask);
+}
 /// The voxel of a point at a resolution.
 Eigen::Vector3i VoxelOf(const Eigen::Vector3f& p, float resolution_m);
 
@@ -56,7 +63,8 @@ struct SegmentNeighbour {
 };
 
 /// For each segment, the segments within threshold_m (shortest distance between their voxel
-/// means at resolution_m), in increasing segment order.
+/// means at resolution_m), in increasing segment order. The voxels must come grouped by
+/// segment, as VoxeliseSegments makes them.
 std::vector<std::vector<SegmentNeighbour>> FindNeighbourSegments(
     const std::vector<SegmentVoxel>& voxels, size_t num_segments, float threshold_m);
 

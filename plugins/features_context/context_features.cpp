@@ -23,7 +23,7 @@ namespace {
 
 constexpr const char* kDirectionNames[] = {"front", "left", "back", "right"};
 constexpr const char* kRuleNames[] = {"pushable_forward", "pushable_backward", "pushable_left",
-                                      "pushable_right", "liftable", "graspable"};
+                                      "pushable_right",   "liftable",          "graspable"};
 // Evidence index per label: push directions are front, left, back, right in the evidence but
 // forward, backward, left, right in the label order.
 constexpr int kPushEvidenceOfLabel[] = {0, 2, 1, 3};
@@ -51,9 +51,13 @@ class ContextFeatures {
     if (!(config_.voxel_m >= 0.005f && config_.voxel_m <= 0.2f)) {
       throw std::invalid_argument("voxel_m must be in [0.005, 0.2]");
     }
-    names_ = {"role_floor", "role_wall", "object_log_segments", "object_log_cells",
-              "object_z_min", "object_z_max", "object_height", "footprint_long",
-              "footprint_short", "object_on_floor", "object_supporters", "object_load",
+    config_.threads = j.value("threads", config_.threads);
+    if (config_.threads < 1 || config_.threads > 16) {
+      throw std::invalid_argument("threads must be in [1, 16]");
+    }
+    names_ = {"role_floor",      "role_wall",       "object_log_segments", "object_log_cells",
+              "object_z_min",    "object_z_max",    "object_height",       "footprint_long",
+              "footprint_short", "object_on_floor", "object_supporters",   "object_load",
               "lift_log_hits"};
     for (const char* d : kDirectionNames) names_.push_back(std::string("push_log_hits_") + d);
     for (const char* d : kDirectionNames) names_.push_back(std::string("push_free_") + d);
@@ -77,18 +81,23 @@ class ContextFeatures {
  private:
   void WriteRow(const ViewHypotheses& h, size_t s, float* row) const {
     const ObjectHypothesis& o = h.objects[h.segment_object[s]];
-    std::vector<float> values = {
-        h.roles[s] == SegmentRole::kFloor ? 1.f : 0.f,
-        h.roles[s] == SegmentRole::kWall ? 1.f : 0.f,
-        std::log1p(static_cast<float>(o.segments.size())),
-        std::log1p(static_cast<float>(o.num_cells)),
-        o.z_min_m, o.z_max_m, o.z_max_m - o.z_min_m, o.footprint_long_m, o.footprint_short_m,
-        o.z_min_m < 0.05f ? 1.f : 0.f,
-        static_cast<float>(o.num_supporters), static_cast<float>(o.num_load),
-        std::log1p(static_cast<float>(o.lift_hits))};
+    std::vector<float> values = {h.roles[s] == SegmentRole::kFloor ? 1.f : 0.f,
+                                 h.roles[s] == SegmentRole::kWall ? 1.f : 0.f,
+                                 std::log1p(static_cast<float>(o.segments.size())),
+                                 std::log1p(static_cast<float>(o.num_cells)),
+                                 o.z_min_m,
+                                 o.z_max_m,
+                                 o.z_max_m - o.z_min_m,
+                                 o.footprint_long_m,
+                                 o.footprint_short_m,
+                                 o.z_min_m < 0.05f ? 1.f : 0.f,
+                                 static_cast<float>(o.num_supporters),
+                                 static_cast<float>(o.num_load),
+                                 std::log1p(static_cast<float>(o.lift_hits))};
     for (int d = 0; d < 4; ++d) values.push_back(std::log1p(static_cast<float>(o.push_hits[d])));
     for (int d = 0; d < 4; ++d) values.push_back(o.push_free_m[d]);
-    for (int d = 0; d < 4; ++d) values.push_back(std::log1p(static_cast<float>(o.push_hits_above[d])));
+    for (int d = 0; d < 4; ++d)
+      values.push_back(std::log1p(static_cast<float>(o.push_hits_above[d])));
     values.push_back(o.min_part_width_m);
     values.push_back(std::log1p(static_cast<float>(o.thin_parts)));
     for (int label = 0; label < 6; ++label) {

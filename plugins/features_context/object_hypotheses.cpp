@@ -4,8 +4,12 @@
 #include <cmath>
 #include <numeric>
 #include <set>
+#include <tuple>
 #include <unordered_map>
 #include <unordered_set>
+
+#include "sdk/parallel.h"
+#include "voxel_index.h"
 
 namespace affmap::plugins {
 namespace {
@@ -40,44 +44,63 @@ struct CellEntry {
   Eigen::Vector3f mean;
 };
 
+/// Keys every voxel of a segment (VoxeliseSegments makes one per segment and cell).
+std::vector<std::pair<int64_t, CellEntry>> KeyedEntries(const std::vector<SegmentVoxel>& voxels) {
+  std::vector<std::pair<int64_t, CellEntry>> keyed;
+  keyed.reserve(voxels.size());
+  for (const SegmentVoxel& v : voxels) {
+    keyed.push_back({VoxelKey(v.cell.x(), v.cell.y(), v.cell.z()), {v.segment, v.mean}});
+  }
+  return keyed;
+}
+
 /// Which segments occupy each voxel, and where their points lie in it.
 class OccupancyGrid {
  public:
-  explicit OccupancyGrid(const std::vector<SegmentVoxel>& voxels) {
-    for (const SegmentVoxel& v : voxels) {
-      auto& entries = cells_[VoxelKey(v.cell.x(), v.cell.y(), v.cell.z())];
-      const bool listed = std::any_of(entries.begin(), entries.end(),
-                                      [&](const CellEntry& e) { return e.segment == v.segment; });
-      if (!listed) entries.push_back({v.segment, v.mean});
-    }
-  }
-  /// The segments in a cell (empty when none).
-  const std::vector<CellEntry>& At(const Eigen::Vector3i& c) const {
-    auto it = cells_.find(VoxelKey(c.x(), c.y(), c.z()));
-    return it == cells_.end() ? empty_ : it->second;
+  explicit OccupancyGrid(const std::vector<SegmentVoxel>& voxels) : cells_(KeyedEntries(voxels)) {}
+  /// The segments in a cell, in segment order (empty when none).
+  std::span<const CellEntry> At(const Eigen::Vector3i& c) const {
+    return cells_.Find(VoxelKey(c.x(), c.y(), c.z()));
   }
 
  private:
-  std::unordered_map<int64_t, std::vector<CellEntry>> cells_;
-  std::vector<CellEntry> empty_;
+  VoxelIndex<CellEntry> cells_;
 };
 
+/// The cell offsets of a half of the 26-neighbourhood plus the cell itself: a pair of adjacent
+/// voxels is met from one of its two voxels.
+std::vector<Eigen::Vector3i> HalfNeighbourhood() {
+  std::vector<Eigen::Vector3i> offsets;
+  for (int dz = -1; dz <= 1; ++dz)
+    for (int dy = -1; dy <= 1; ++dy)
+      for (int dx = -1; dx <= 1; ++dx) {
+        if (std::make_tuple(dz, dy, dx) >= std::make_tuple(0, 0, 0))
+          offsets.emplace_back(dx, dy, dz);
+      }
+  return offsets;
+}
+
+/// Pairs (a, b), a < b, of segments with voxels in the same or adjacent cells, sorted.
 std::vector<std::pair<uint32_t, uint32_t>> AdjacentPairs(const std::vector<SegmentVoxel>& voxels,
                                                          const OccupancyGrid& grid) {
-  std::unordered_set<uint64_t> seen;
+  static const std::vector<Eigen::Vector3i> kOffsets = HalfNeighbourhood();
+  // Voxels come grouped by segment: met_by[b] == a + 1 once a's voxels have met b.
+  uint32_t num_segments = 0;
+  for (const SegmentVoxel& v : voxels) num_segments = std::max(num_segments, v.segment + 1);
+  std::vector<uint32_t> met_by(num_segments, 0);
   std::vector<std::pair<uint32_t, uint32_t>> pairs;
   for (const SegmentVoxel& v : voxels) {
-    for (int dz = -1; dz <= 1; ++dz)
-      for (int dy = -1; dy <= 1; ++dy)
-        for (int dx = -1; dx <= 1; ++dx) {
-          for (const CellEntry& entry : grid.At(v.cell + Eigen::Vector3i(dx, dy, dz))) {
-            const uint32_t other = entry.segment;
-            if (other <= v.segment) continue;
-            const uint64_t key = (static_cast<uint64_t>(v.segment) << 32) | other;
-            if (seen.insert(key).second) pairs.emplace_back(v.segment, other);
-          }
-        }
+    for (const Eigen::Vector3i& offset : kOffsets) {
+      for (const CellEntry& entry : grid.At(v.cell + offset)) {
+        const uint32_t other = entry.segment;
+        if (other == v.segment || met_by[other] == v.segment + 1) continue;
+        met_by[other] = v.segment + 1;
+        pairs.emplace_back(std::min(v.segment, other), std::max(v.segment, other));
+      }
+    }
   }
+  std::sort(pairs.begin(), pairs.end());
+  pairs.erase(std::unique(pairs.begin(), pairs.end()), pairs.end());
   return pairs;
 }
 
@@ -222,9 +245,9 @@ class HypothesisBuilder {
     for (size_t s = 0; s < stats_.size(); ++s) out_.roles[s] = RoleOf(stats_[s], config_);
     GroupSegments();
     CollectCells();
-    for (size_t o = 0; o < out_.objects.size(); ++o) {
+    sdk::ForEachIndex(out_.objects.size(), config_.threads, [this](size_t o) {
       if (!out_.objects[o].is_static) MeasureEvidence(static_cast<int>(o));
-    }
+    });
     return std::move(out_);
   }
 

@@ -28,15 +28,17 @@ struct ProfileLimits {
 
 /// Tuning of the grouping; lengths in metres.
 struct HypothesisConfig {
-  float voxel_m = 0.02f;             ///< occupancy grid resolution
-  float floor_max_z_m = 0.05f;       ///< horizontal segments below this are floor
-  float ignore_below_z_m = 0.04f;    ///< cells this low are floor noise for sweeps
-  float wall_min_top_z_m = 1.5f;     ///< vertical planes reaching this high are walls
-  float wall_min_span_z_m = 1.2f;    ///< ... or spanning this much height
-  float stack_tolerance_m = 0.03f;   ///< "entirely above": lowest point over the other's top minus this
-  float surface_step_m = 0.015f;     ///< horizontal surfaces further apart in height are stacked
+  float voxel_m = 0.02f;           ///< occupancy grid resolution
+  float floor_max_z_m = 0.05f;     ///< horizontal segments below this are floor
+  float ignore_below_z_m = 0.04f;  ///< cells this low are floor noise for sweeps
+  float wall_min_top_z_m = 1.5f;   ///< vertical planes reaching this high are walls
+  float wall_min_span_z_m = 1.2f;  ///< ... or spanning this much height
+  float stack_tolerance_m =
+      0.03f;  ///< "entirely above": lowest point over the other's top minus this
+  float surface_step_m = 0.015f;  ///< horizontal surfaces further apart in height are stacked
   float footprint_trim_fraction = 0.03f;  ///< share of cells cut at each end of a footprint axis
-  float above_search_m = 0.30f;      ///< how far above the top a push sweep also looks
+  float above_search_m = 0.30f;           ///< how far above the top a push sweep also looks
+  int threads = 2;                        ///< threads measuring the objects' evidence
 };
 
 /// One object hypothesis and its evidence.
@@ -47,13 +49,13 @@ struct ObjectHypothesis {
   float footprint_long_m = 0, footprint_short_m = 0;  ///< minimal-area rectangle sides
   int num_cells = 0;
   int num_supporters = 0, num_load = 0;
-  int lift_hits = 0;                         ///< other cells met moving up by lift_clearance
-  std::array<int, 4> push_hits{};            ///< front, left, back, right (base frame)
-  std::array<float, 4> push_free_m{};        ///< free travel to the nearest blocker, or clearance + voxel
-  std::array<int, 4> push_hits_above{};      ///< the same sweep extended upwards (occlusion)
-  float min_part_width_m = 1.f;              ///< thinnest reachable segment
-  int thin_parts = 0;                        ///< reachable segments at most grip_max_width wide
-  std::array<bool, 6> rule{};                ///< the spec's rules applied to this evidence
+  int lift_hits = 0;                   ///< other cells met moving up by lift_clearance
+  std::array<int, 4> push_hits{};      ///< front, left, back, right (base frame)
+  std::array<float, 4> push_free_m{};  ///< free travel to the nearest blocker, or clearance + voxel
+  std::array<int, 4> push_hits_above{};  ///< the same sweep extended upwards (occlusion)
+  float min_part_width_m = 1.f;          ///< thinnest reachable segment
+  int thin_parts = 0;                    ///< reachable segments at most grip_max_width wide
+  std::array<bool, 6> rule{};            ///< the spec's rules applied to this evidence
 };
 
 /// The grouping of a view: each segment's object and role.
@@ -65,7 +67,7 @@ struct ViewHypotheses {
 
 /// Groups the segments of a view into objects and measures their evidence.
 ViewHypotheses BuildHypotheses(const affmap_segmented_view& view,
-                               const std::vector<SegmentStats>& stats,
-                               const ProfileLimits& limits, const HypothesisConfig& config);
+                               const std::vector<SegmentStats>& stats, const ProfileLimits& limits,
+                               const HypothesisConfig& config);
 
 }  // namespace affmap::plugins

@@ -1,3 +1,5 @@
+#include <algorithm>
+#include <climits>
 #include <nlohmann/json.hpp>
 
 #include "pipeline/view_pipeline.h"
@@ -5,35 +7,48 @@
 namespace affmap {
 namespace {
 
-template <typename T>
-Status ReadNumber(const nlohmann::json& j, const char* key, T& field) {
-  if (!j.contains(key)) return Status::Ok();
-  if (!j.at(key).is_number()) {
-    return Status(ErrorCode::kInvalidValue, std::string("segmentation.") + key + " must be a number");
-  }
-  field = j.at(key).get<T>();
-  return Status::Ok();
-}
+/// A segmentation key and the member it sets.
+struct SegmentationKey {
+  const char* name;
+  int SegmentationConfig::*integer = nullptr;
+  double SegmentationConfig::*number = nullptr;
+};
+
+constexpr SegmentationKey kSegmentationKeys[] = {
+    {"grid_step_px", &SegmentationConfig::grid_step_px},
+    {"smoothness_angle_deg", nullptr, &SegmentationConfig::smoothness_angle_deg},
+    {"curvature_threshold", nullptr, &SegmentationConfig::curvature_threshold},
+    {"neighbour_base_distance_m", nullptr, &SegmentationConfig::neighbour_base_distance_m},
+    {"neighbour_distance_per_depth2", nullptr, &SegmentationConfig::neighbour_distance_per_depth2},
+    {"min_segment_points", &SegmentationConfig::min_segment_points},
+    {"min_residual_points", &SegmentationConfig::min_residual_points},
+    {"unorganised_neighbours", &SegmentationConfig::unorganised_neighbours},
+    {"threads", &SegmentationConfig::threads},
+};
 
 Status ReadSegmentation(const nlohmann::json& j, SegmentationConfig& config) {
-  static const char* const kKnown[] = {"grid_step_px", "smoothness_angle_deg", "curvature_threshold",
-                                       "neighbour_base_distance_m", "neighbour_distance_per_depth2",
-                                       "min_segment_points", "min_residual_points",
-                                       "unorganised_neighbours"};
-  for (const auto& [key, value] : j.items()) {
-    if (std::find(std::begin(kKnown), std::end(kKnown), key) == std::end(kKnown)) {
+  if (!j.is_object()) return Status(ErrorCode::kInvalidValue, "segmentation must be an object");
+  for (const auto& item : j.items()) {
+    const std::string& key = item.key();
+    const nlohmann::json& value = item.value();
+    const auto* known = std::find_if(std::begin(kSegmentationKeys), std::end(kSegmentationKeys),
+                                     [&](const SegmentationKey& k) { return key == k.name; });
+    if (known == std::end(kSegmentationKeys)) {
       return Status(ErrorCode::kInvalidValue, "unknown segmentation key \"" + key + "\"");
     }
+    const bool integer_ok = known->integer == nullptr ||
+                            (value.is_number_integer() && value.get<long long>() >= INT_MIN &&
+                             value.get<long long>() <= INT_MAX);
+    if (!value.is_number() || !integer_ok) {
+      return Status(ErrorCode::kInvalidValue, "segmentation." + key + " must be " +
+                                                  (known->integer ? "an integer" : "a number"));
+    }
+    if (known->integer) {
+      config.*(known->integer) = value.get<int>();
+    } else {
+      config.*(known->number) = value.get<double>();
+    }
   }
-  Status s;
-  if (!(s = ReadNumber(j, "grid_step_px", config.grid_step_px)).ok()) return s;
-  if (!(s = ReadNumber(j, "smoothness_angle_deg", config.smoothness_angle_deg)).ok()) return s;
-  if (!(s = ReadNumber(j, "curvature_threshold", config.curvature_threshold)).ok()) return s;
-  if (!(s = ReadNumber(j, "neighbour_base_distance_m", config.neighbour_base_distance_m)).ok()) return s;
-  if (!(s = ReadNumber(j, "neighbour_distance_per_depth2", config.neighbour_distance_per_depth2)).ok()) return s;
-  if (!(s = ReadNumber(j, "min_segment_points", config.min_segment_points)).ok()) return s;
-  if (!(s = ReadNumber(j, "min_residual_points", config.min_residual_points)).ok()) return s;
-  if (!(s = ReadNumber(j, "unorganised_neighbours", config.unorganised_neighbours)).ok()) return s;
   return config.Validate();
 }
 
@@ -41,7 +56,8 @@ Status ReadSegmentation(const nlohmann::json& j, SegmentationConfig& config) {
 
 Result<PipelineConfig> PipelineConfigFromJson(const nlohmann::json& j) {
   PipelineConfig config;
-  if (!j.is_object()) return Status(ErrorCode::kInvalidArgument, "pipeline config must be an object");
+  if (!j.is_object())
+    return Status(ErrorCode::kInvalidArgument, "pipeline config must be an object");
   for (const auto& [key, value] : j.items()) {
     if (key == "segmentation") {
       if (Status s = ReadSegmentation(value, config.segmentation); !s.ok()) return s;

@@ -7,6 +7,7 @@
 #include <limits>
 #include <numeric>
 
+#include "sdk/parallel.h"
 #include "segmentation/segmentation.h"
 
 namespace affmap {
@@ -66,32 +67,55 @@ CellGrid BuildCells(const Cloud& cloud, const SegmentationConfig& config) {
 /// Window half-size in cells: wider at depth, where quantisation noise dominates.
 int NormalWindowRadius(float depth_m) { return 2 + (depth_m > 2.0f) + (depth_m > 3.0f); }
 
+/// Sums of the offsets of a window's points from its centre and of their pairwise products
+/// (the upper triangle: the lower one is the same products).
+struct OffsetMoments {
+  float x = 0, y = 0, z = 0, xx = 0, xy = 0, xz = 0, yy = 0, yz = 0, zz = 0;
+  int count = 0;
+
+  void Add(float dx, float dy, float dz) {
+    x += dx, y += dy, z += dz;
+    xx += dx * dx, xy += dx * dy, xz += dx * dz;
+    yy += dy * dy, yz += dy * dz, zz += dz * dz;
+    ++count;
+  }
+  Eigen::Matrix3f Outer() const {
+    Eigen::Matrix3f outer;
+    outer << xx, xy, xz, xy, yy, yz, xz, yz, zz;
+    return outer;
+  }
+};
+
+/// The moments of the window's valid points within gate_m of the centre cell.
+OffsetMoments WindowMoments(const CellGrid& grid, int u, int v, int radius, float gate_m) {
+  const Eigen::Vector3f& centre = grid.xyz[grid.index(u, v)];
+  const float gate2 = gate_m * gate_m;
+  const int x0 = std::max(0, u - radius), x1 = std::min(grid.width - 1, u + radius);
+  OffsetMoments moments;
+  for (int y = std::max(0, v - radius); y <= std::min(grid.height - 1, v + radius); ++y) {
+    for (int cell = grid.index(x0, y); cell <= grid.index(x1, y); ++cell) {
+      if (!grid.valid(cell)) continue;
+      const float dx = grid.xyz[cell].x() - centre.x(), dy = grid.xyz[cell].y() - centre.y(),
+                  dz = grid.xyz[cell].z() - centre.z();
+      if (dx * dx + dy * dy + dz * dz > gate2) continue;
+      moments.Add(dx, dy, dz);
+    }
+  }
+  return moments;
+}
+
 void ComputeNormal(CellGrid& grid, int u, int v) {
   const int cell = grid.index(u, v);
   const Eigen::Vector3f& centre = grid.xyz[cell];
   const int radius = NormalWindowRadius(centre.z());
-  const float gate = grid.gate_m[cell] * static_cast<float>(radius);
-  Eigen::Vector3f sum = Eigen::Vector3f::Zero();
-  Eigen::Matrix3f outer = Eigen::Matrix3f::Zero();
-  int count = 0;
-  for (int dv = -radius; dv <= radius; ++dv) {
-    const int y = v + dv;
-    if (y < 0 || y >= grid.height) continue;
-    for (int du = -radius; du <= radius; ++du) {
-      const int x = u + du;
-      if (x < 0 || x >= grid.width) continue;
-      const int other = grid.index(x, y);
-      if (!grid.valid(other)) continue;
-      const Eigen::Vector3f d = grid.xyz[other] - centre;
-      if (d.squaredNorm() > gate * gate) continue;
-      sum += d;
-      outer.noalias() += d * d.transpose();
-      ++count;
-    }
-  }
+  const OffsetMoments moments =
+      WindowMoments(grid, u, v, radius, grid.gate_m[cell] * static_cast<float>(radius));
+  const int count = moments.count;
   if (count < 5) return;
-  const Eigen::Vector3f mean = sum / static_cast<float>(count);
-  const Eigen::Matrix3f covariance = outer / static_cast<float>(count) - mean * mean.transpose();
+  const Eigen::Vector3f mean =
+      Eigen::Vector3f(moments.x, moments.y, moments.z) / static_cast<float>(count);
+  const Eigen::Matrix3f covariance =
+      moments.Outer() / static_cast<float>(count) - mean * mean.transpose();
   Eigen::SelfAdjointEigenSolver<Eigen::Matrix3f> solver;
   solver.computeDirect(covariance);
   const Eigen::Vector3f eigenvalues = solver.eigenvalues().cwiseMax(0.f);
@@ -103,15 +127,17 @@ void ComputeNormal(CellGrid& grid, int u, int v) {
   grid.curvature[cell] = eigenvalues(0) / trace;
 }
 
-void ComputeNormals(CellGrid& grid) {
+void ComputeNormals(CellGrid& grid, int threads) {
   const float nan = std::numeric_limits<float>::quiet_NaN();
   grid.normal.assign(grid.pixel.size(), Eigen::Vector3f::Constant(nan));
   grid.curvature.assign(grid.pixel.size(), 1.f);
-  for (int v = 0; v < grid.height; ++v) {
-    for (int u = 0; u < grid.width; ++u) {
-      if (grid.valid(grid.index(u, v))) ComputeNormal(grid, u, v);
+  sdk::ForEachRowBlock(grid.height, threads, [&](int first_row, int end_row) {
+    for (int v = first_row; v < end_row; ++v) {
+      for (int u = 0; u < grid.width; ++u) {
+        if (grid.valid(grid.index(u, v))) ComputeNormal(grid, u, v);
+      }
     }
-  }
+  });
 }
 
 bool HasNormal(const CellGrid& grid, int cell) { return std::isfinite(grid.normal[cell].x()); }
@@ -142,7 +168,8 @@ std::vector<int> SeedOrder(const CellGrid& grid) {
   std::vector<std::vector<int>> buckets(kBuckets);
   for (int cell = 0; cell < static_cast<int>(grid.pixel.size()); ++cell) {
     if (!grid.valid(cell) || !HasNormal(grid, cell)) continue;
-    const int bucket = std::min(kBuckets - 1, static_cast<int>(grid.curvature[cell] * 4 * kBuckets));
+    const int bucket =
+        std::min(kBuckets - 1, static_cast<int>(grid.curvature[cell] * 4 * kBuckets));
     buckets[bucket].push_back(cell);
   }
   std::vector<int> order;
@@ -229,35 +256,43 @@ int32_t RegroupResidual(const CellGrid& grid, std::vector<int32_t>& region, int3
   return num_regions;
 }
 
-/// Every valid pixel takes the region of the nearest of its own and the adjacent cells' points,
-/// when within the distance gate.
-void AssignPixels(const Cloud& cloud, const CellGrid& grid, const std::vector<int32_t>& region,
-                  Segmentation& out) {
-  out.point_segment.assign(cloud.size(), kNone);
-  for (uint32_t y = 0; y < cloud.height; ++y) {
-    for (uint32_t x = 0; x < cloud.width; ++x) {
-      const uint32_t p = y * cloud.width + x;
-      if (!IsFinitePoint(cloud.points[p])) continue;
-      const int u = static_cast<int>(x) / grid.step, v = static_cast<int>(y) / grid.step;
-      int32_t best = kNone;
-      float best_distance2 = std::numeric_limits<float>::max();
-      for (int dv = -1; dv <= 1; ++dv) {
-        for (int du = -1; du <= 1; ++du) {
-          const int cu = u + du, cv = v + dv;
-          if (cu < 0 || cv < 0 || cu >= grid.width || cv >= grid.height) continue;
-          const int cell = grid.index(cu, cv);
-          if (!grid.valid(cell) || region[cell] == kNone) continue;
-          const float d2 = (grid.xyz[cell] - cloud.points[p]).squaredNorm();
-          const float gate = grid.gate_m[cell];
-          if (d2 < best_distance2 && d2 < gate * gate) {
-            best_distance2 = d2;
-            best = region[cell];
-          }
-        }
+/// The region of the nearest of the own and adjacent cells' points within their distance gate,
+/// or kNone.
+int32_t NearestRegion(const CellGrid& grid, const std::vector<int32_t>& region,
+                      const Eigen::Vector3f& point, int u, int v) {
+  int32_t best = kNone;
+  float best_distance2 = std::numeric_limits<float>::max();
+  for (int cv = std::max(0, v - 1); cv <= std::min(grid.height - 1, v + 1); ++cv) {
+    for (int cu = std::max(0, u - 1); cu <= std::min(grid.width - 1, u + 1); ++cu) {
+      const int cell = grid.index(cu, cv);
+      if (!grid.valid(cell) || region[cell] == kNone) continue;
+      const float d2 = (grid.xyz[cell] - point).squaredNorm();
+      const float gate = grid.gate_m[cell];
+      if (d2 < best_distance2 && d2 < gate * gate) {
+        best_distance2 = d2;
+        best = region[cell];
       }
-      out.point_segment[p] = best;
     }
   }
+  return best;
+}
+
+/// Every valid pixel takes the region of the nearest of its own and the adjacent cells' points,
+/// when within the distance gate. Rows are split over threads.
+void AssignPixels(const Cloud& cloud, const CellGrid& grid, const std::vector<int32_t>& region,
+                  int threads, Segmentation& out) {
+  out.point_segment.assign(cloud.size(), kNone);
+  sdk::ForEachRowBlock(static_cast<int>(cloud.height), threads, [&](int first_row, int end_row) {
+    for (uint32_t y = first_row; y < static_cast<uint32_t>(end_row); ++y) {
+      for (uint32_t x = 0; x < cloud.width; ++x) {
+        const uint32_t p = y * cloud.width + x;
+        if (!IsFinitePoint(cloud.points[p])) continue;
+        out.point_segment[p] =
+            NearestRegion(grid, region, cloud.points[p], static_cast<int>(x) / grid.step,
+                          static_cast<int>(y) / grid.step);
+      }
+    }
+  });
 }
 
 void CollectSegments(const CellGrid& grid, const std::vector<int32_t>& region, int32_t num_regions,
@@ -285,13 +320,13 @@ Result<Segmentation> SegmentOrganised(const Cloud& cloud, const SegmentationConf
   if (!cloud.organised()) return Status(ErrorCode::kInvalidArgument, "cloud is not organised");
   if (Status valid = config.Validate(); !valid.ok()) return valid;
   CellGrid grid = BuildCells(cloud, config);
-  ComputeNormals(grid);
+  ComputeNormals(grid, config.threads);
   int32_t num_regions = 0;
   std::vector<int32_t> region = GrowRegions(grid, config, num_regions);
   num_regions = DropSmallRegions(region, num_regions, config.min_segment_points);
   num_regions = RegroupResidual(grid, region, num_regions, config.min_residual_points);
   Segmentation out;
-  AssignPixels(cloud, grid, region, out);
+  AssignPixels(cloud, grid, region, config.threads, out);
   CollectSegments(grid, region, num_regions, out);
   ExportNormals(cloud, grid, out);
   return out;

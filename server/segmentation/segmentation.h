@@ -31,6 +31,9 @@ struct SegmentationConfig {
   int min_residual_points = 12;
   /// Unorganised path: neighbours per point for normals and for growing.
   int unorganised_neighbours = 30;
+  /// Organised path: threads for the per-cell normals and the pixel assignment (blocks of
+  /// rows; the result does not depend on the count). 1 stays on the caller's thread.
+  int threads = 2;
 
   /// Checks every value is in range; names the first that is not.
   Status Validate() const;
@@ -39,10 +42,10 @@ struct SegmentationConfig {
 /// The segmentation of one cloud: a segment id per point (-1 where none) and, per segment, the
 /// points that represent it (every point, or one per grid cell on the organised path).
 struct Segmentation {
-  std::vector<int32_t> point_segment;               ///< one per cloud point, in cloud order
-  std::vector<std::vector<uint32_t>> segment_samples; ///< per segment: sample point indices
-  std::vector<uint32_t> segment_point_counts;       ///< per segment: all its points
-  std::vector<Eigen::Vector3f> normals_sensor;      ///< per cloud point; NaN where not computed
+  std::vector<int32_t> point_segment;                  ///< one per cloud point, in cloud order
+  std::vector<std::vector<uint32_t>> segment_samples;  ///< per segment: sample point indices
+  std::vector<uint32_t> segment_point_counts;          ///< per segment: all its points
+  std::vector<Eigen::Vector3f> normals_sensor;         ///< per cloud point; NaN where not computed
   int num_segments() const { return static_cast<int>(segment_samples.size()); }
 };
 

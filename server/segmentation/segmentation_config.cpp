@@ -14,7 +14,8 @@ Status OutOfRange(const char* name, double value, const char* range) {
 }  // namespace
 
 Status SegmentationConfig::Validate() const {
-  if (grid_step_px < 1 || grid_step_px > 8) return OutOfRange("grid_step_px", grid_step_px, "[1, 8]");
+  if (grid_step_px < 1 || grid_step_px > 8)
+    return OutOfRange("grid_step_px", grid_step_px, "[1, 8]");
   if (!(smoothness_angle_deg > 0 && smoothness_angle_deg < 90)) {
     return OutOfRange("smoothness_angle_deg", smoothness_angle_deg, "(0, 90)");
   }
@@ -28,10 +29,12 @@ Status SegmentationConfig::Validate() const {
     return OutOfRange("neighbour_distance_per_depth2", neighbour_distance_per_depth2, "[0, 1)");
   }
   if (min_segment_points < 1) return OutOfRange("min_segment_points", min_segment_points, ">= 1");
-  if (min_residual_points < 0) return OutOfRange("min_residual_points", min_residual_points, ">= 0");
+  if (min_residual_points < 0)
+    return OutOfRange("min_residual_points", min_residual_points, ">= 0");
   if (unorganised_neighbours < 3 || unorganised_neighbours > 200) {
     return OutOfRange("unorganised_neighbours", unorganised_neighbours, "[3, 200]");
   }
+  if (threads < 1 || threads > 16) return OutOfRange("threads", threads, "[1, 16]");
   return Status::Ok();
 }
 
