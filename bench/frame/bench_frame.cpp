@@ -11,6 +11,7 @@
 #include <string>
 
 #include "cloud_io/cloud_decode.h"
+#include "core/allocator_tuning.h"
 #include "frame_inputs.h"
 #include "pcl_baseline.h"
 #include "pipeline/affordance_model.h"
@@ -222,6 +223,7 @@ void RegisterAll() {
           ->Repetitions(5)
           ->ReportAggregatesOnly(true)
           ->Unit(benchmark::kMillisecond)
+          ->MeasureProcessCPUTime()
           ->UseRealTime();
     }
   }
@@ -231,12 +233,15 @@ void RegisterAll() {
 }  // namespace affmap::bench
 
 int main(int argc, char** argv) {
+  affmap::TuneAllocatorForFrames();  // as affmap and affmapd do; the baseline runs with it too
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
   affmap::bench::RegisterAll();
-  benchmark::AddCustomContext("baseline_threads",
-                              std::to_string(affmap::bench::kNormalThreads) +
-                                  " OpenMP threads in NormalEstimationOMP; affmap: 1 thread");
+  benchmark::AddCustomContext(
+      "baseline_threads",
+      std::to_string(affmap::bench::kNormalThreads) +
+          " OpenMP threads in NormalEstimationOMP; affmap: 2 threads in normals, "
+          "pixel assignment, base transform and object evidence");
   benchmark::RunSpecifiedBenchmarks();
   benchmark::Shutdown();
   return 0;

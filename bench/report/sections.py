@@ -90,7 +90,7 @@ def frame_section(raw):
     lines += [
         "bench_frame (bench/frame): the file's bytes in memory to per-segment probabilities "
         "for affmap (decode, segment + transform to the base frame, features, classify; "
-        "1 thread), against the PCL region-growing tutorial pipeline on the decoded cloud "
+        "2 threads where the work splits), against the PCL region-growing tutorial pipeline on the decoded cloud "
         "(removeNaNFromPointCloud, NormalEstimationOMP k = 50 on 2 threads, RegionGrowing "
         "30 neighbours, 3 degrees, curvature 1.0). The PCL pipeline stops at clusters: it has "
         "no features and no classifier, so the whole-frame ratio is conservative.",
@@ -142,8 +142,8 @@ def frame_section(raw):
         ratio_rows.append((input_name, whole))
         ms_rows.append((input_name, a("frame"), data[input_name]["affmap_cpu_ms"]))
     lines += ["", "Medians of the repetitions, wall time; %s. %s. The CPU time column is "
-              "the median CPU time of affmap's single thread: on a busy machine it is closer "
-              "to what an idle core would take than the wall time." % (
+              "the median CPU time of the process (all of affmap's threads): on a busy machine "
+              "it tells what the frame costs, whatever the wall time waited for a core." % (
                   load_note(results), results.context.get("baseline_threads", ""))]
     lines += skipped_note(results, sorted(results.benchmarks))
     section["data"] = data

@@ -5,6 +5,8 @@
 #include <cmath>
 #include <map>
 
+#include "voxel_index.h"
+
 namespace affmap::plugins {
 
 float SegmentStats::width_m() const { return std::sqrt(12.f * std::max(0.f, eigenvalues(1))); }
@@ -108,11 +110,13 @@ std::vector<SegmentVoxel> VoxeliseSegments(const affmap_segmented_view& view, fl
 
 std::vector<std::vector<SegmentNeighbour>> FindNeighbourSegments(
     const std::vector<SegmentVoxel>& voxels, size_t num_segments, float threshold_m) {
-  std::unordered_map<int64_t, std::vector<uint32_t>> buckets;
+  std::vector<std::pair<int64_t, uint32_t>> keyed;
+  keyed.reserve(voxels.size());
   for (uint32_t v = 0; v < voxels.size(); ++v) {
     const Eigen::Vector3i b = VoxelOf(voxels[v].mean, threshold_m);
-    buckets[VoxelKey(b.x(), b.y(), b.z())].push_back(v);
+    keyed.emplace_back(VoxelKey(b.x(), b.y(), b.z()), v);
   }
+  const VoxelIndex<uint32_t> buckets(std::move(keyed));
   // Per segment a (voxels come grouped by segment), the nearest squared distance to each later
   // segment in a dense scratch row, flushed into nearest when the next segment starts.
   std::vector<std::vector<std::pair<uint32_t, float>>> nearest(num_segments);
@@ -134,9 +138,7 @@ std::vector<std::vector<SegmentNeighbour>> FindNeighbourSegments(
     for (int dz = -1; dz <= 1; ++dz)
       for (int dy = -1; dy <= 1; ++dy)
         for (int dx = -1; dx <= 1; ++dx) {
-          auto it = buckets.find(VoxelKey(b.x() + dx, b.y() + dy, b.z() + dz));
-          if (it == buckets.end()) continue;
-          for (uint32_t other : it->second) {
+          for (uint32_t other : buckets.Find(VoxelKey(b.x() + dx, b.y() + dy, b.z() + dz))) {
             const SegmentVoxel& o = voxels[other];
             if (o.segment <= voxel.segment) continue;
             const float d2 = (o.mean - voxel.mean).squaredNorm();

@@ -372,12 +372,13 @@ class HypothesisBuilder {
   /// True when the cell `above` holds another object (not a supporter, its load or a wall)
   /// whose points lie over object o's points in `cell`, within half a voxel horizontally. The
   /// voxel grid alone would put a table edge 1 cm beside a chair's back over the chair.
-  bool BlocksOverhead(int o, const Eigen::Vector3i& cell, const Eigen::Vector3i& above) const {
+  bool BlocksOverhead(int o, std::span<const CellEntry> cell_entries,
+                      const Eigen::Vector3i& above) const {
     if (InIgnoredBand(above)) return false;
     const float radius_m = 0.5f * config_.voxel_m;
     for (const CellEntry& blocker : grid_.At(above)) {
       if (!MayBlock(o, blocker.segment, false)) continue;
-      for (const CellEntry& own : grid_.At(cell)) {
+      for (const CellEntry& own : cell_entries) {
         if (out_.segment_object[own.segment] != o) continue;
         if ((blocker.mean.head<2>() - own.mean.head<2>()).norm() <= radius_m) return true;
       }
@@ -385,18 +386,23 @@ class HypothesisBuilder {
     return false;
   }
 
-  /// The free travel (metres) along u from object o's points in `cell` to the nearest points in
-  /// `moved` of an object that may block it (as in Blocks), from the voxel means; INFINITY when
-  /// nothing there blocks. Measured, not counted in cells, so that a chair 0.09 m from a table
-  /// and one 0.12 m away come out on the right sides of a 0.10 m clearance.
-  float GapAlong(int o, const Eigen::Vector3i& cell, const Eigen::Vector3i& moved,
-                 const Eigen::Vector2f& u) const {
-    if (InIgnoredBand(moved)) return INFINITY;
-    float front_m = -INFINITY;  // the object's leading point in the cell along u
-    for (const CellEntry& own : grid_.At(cell)) {
+  /// Object o's leading point along u among a cell's entries (metres; -INFINITY when none).
+  float FrontAlong(int o, std::span<const CellEntry> cell_entries, const Eigen::Vector2f& u) const {
+    float front_m = -INFINITY;
+    for (const CellEntry& own : cell_entries) {
       if (out_.segment_object[own.segment] == o)
         front_m = std::max(front_m, own.mean.head<2>().dot(u));
     }
+    return front_m;
+  }
+
+  /// The free travel (metres) along u from object o's leading point front_m in a cell to the
+  /// nearest points in `moved` of an object that may block it (as in Blocks), from the voxel means;
+  /// INFINITY when nothing there blocks. Measured, not counted in cells, so that a chair 0.09 m
+  /// from a table and one 0.12 m away come out on the right sides of a 0.10 m clearance.
+  float GapAlong(int o, float front_m, const Eigen::Vector3i& moved,
+                 const Eigen::Vector2f& u) const {
+    if (InIgnoredBand(moved)) return INFINITY;
     float gap_m = INFINITY;
     for (const CellEntry& blocker : grid_.At(moved)) {
       if (MayBlock(o, blocker.segment, true)) {
@@ -417,10 +423,11 @@ class HypothesisBuilder {
       int hits = 0, hits_above = 0;
       for (const Eigen::Vector3i& cell : object_cells_[o]) {
         if (InIgnoredBand(cell)) continue;
+        const float front_m = FrontAlong(o, grid_.At(cell), u);
         for (int k = 1; k <= steps + 1; ++k) {
           const Eigen::Vector3i moved =
               cell + Eigen::Vector3i(k * kDirections[d][0], k * kDirections[d][1], 0);
-          const float gap_m = GapAlong(o, cell, moved, u);
+          const float gap_m = GapAlong(o, front_m, moved, u);
           if (gap_m <= limits_.block_clearance_m) {
             ++hits;
             first_hit_m = std::min(first_hit_m, std::max(gap_m, 0.f));
@@ -441,8 +448,10 @@ class HypothesisBuilder {
         std::max(1, static_cast<int>(std::lround(limits_.lift_clearance_m / config_.voxel_m)));
     int hits = 0;
     for (const Eigen::Vector3i& cell : object_cells_[o]) {
-      for (int k = 1; k <= steps; ++k)
-        hits += BlocksOverhead(o, cell, cell + Eigen::Vector3i(0, 0, k));
+      const std::span<const CellEntry> cell_entries = grid_.At(cell);
+      for (int k = 1; k <= steps; ++k) {
+        hits += BlocksOverhead(o, cell_entries, cell + Eigen::Vector3i(0, 0, k));
+      }
     }
     object.lift_hits = hits + static_cast<int>(load_[o].size());
   }

@@ -1,4 +1,5 @@
 add_library(affmap_core STATIC
+  allocator_tuning.cpp
   cloud.cpp
   pose.cpp
   scene.cpp

@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "sdk/parallel.h"
+
 namespace affmap {
 namespace {
 
@@ -19,8 +21,8 @@ Result<std::unique_ptr<FeaturePluginInstance>> FeaturePluginInstance::Create(
   affmap_error err{text, sizeof(text)};
   void* instance = descriptor->create(config_json.c_str(), &err);
   if (instance == nullptr) {
-    return Status(ErrorCode::kInvalidValue,
-                  std::string("plugin ") + descriptor->name + " refused its configuration: " + text);
+    return Status(ErrorCode::kInvalidValue, std::string("plugin ") + descriptor->name +
+                                                " refused its configuration: " + text);
   }
   return std::unique_ptr<FeaturePluginInstance>(new FeaturePluginInstance(descriptor, instance));
 }
@@ -58,12 +60,17 @@ Result<Eigen::MatrixXf> FeatureExtractor::Compute(const affmap_segmented_view& v
   Eigen::MatrixXf features(static_cast<Eigen::Index>(view.num_segments),
                            static_cast<Eigen::Index>(names_.size()));
   if (view.num_segments == 0) return features;  // nothing to describe
+  std::vector<std::vector<float>> blocks(plugins_.size());
+  std::vector<Status> statuses(plugins_.size());
+  sdk::ForEachIndex(plugins_.size(), threads_, [&](size_t p) {
+    blocks[p].assign(view.num_segments * plugins_[p]->feature_names().size(), 0.f);
+    statuses[p] = plugins_[p]->Compute(view, blocks[p].data());
+  });
   Eigen::Index column = 0;
-  std::vector<float> block;
-  for (const auto& plugin : plugins_) {
-    const size_t width = plugin->feature_names().size();
-    block.assign(view.num_segments * width, 0.f);
-    if (Status status = plugin->Compute(view, block.data()); !status.ok()) return status;
+  for (size_t p = 0; p < plugins_.size(); ++p) {
+    if (!statuses[p].ok()) return statuses[p];
+    const size_t width = plugins_[p]->feature_names().size();
+    const std::vector<float>& block = blocks[p];
     for (size_t s = 0; s < view.num_segments; ++s) {
       for (size_t f = 0; f < width; ++f) {
         const float value = block[s * width + f];

@@ -1,4 +1,5 @@
-// The feature plugins of a pipeline, run one after another; their columns concatenated.
+// The feature plugins of a pipeline, run side by side on up to two threads; their columns
+// concatenated in the order they were added.
 #pragma once
 
 #include <Eigen/Core>
@@ -43,10 +44,15 @@ class FeatureExtractor {
   const std::vector<std::string>& feature_names() const { return names_; }
   /// The features of every segment of a view: num_segments x feature_names().size().
   Result<Eigen::MatrixXf> Compute(const affmap_segmented_view& view) const;
+  /// How many plugins may compute at once (1 runs them one after another on the caller's
+  /// thread). Plugins' compute must be thread-safe, as the server already calls one instance
+  /// from several upload workers.
+  void set_threads(int threads) { threads_ = threads; }
 
  private:
   std::vector<std::unique_ptr<FeaturePluginInstance>> plugins_;
   std::vector<std::string> names_;
+  int threads_ = 2;
 };
 
 }  // namespace affmap

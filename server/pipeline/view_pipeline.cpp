@@ -3,6 +3,8 @@
 #include <chrono>
 #include <nlohmann/json.hpp>
 
+#include "sdk/parallel.h"
+
 extern "C" const affmap_plugin_descriptor* features_paper_descriptor(void);
 extern "C" const affmap_plugin_descriptor* features_color_descriptor(void);
 extern "C" const affmap_plugin_descriptor* features_context_descriptor(void);
@@ -25,16 +27,19 @@ class StageTimer {
   std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
 };
 
-void TransformToBase(const Cloud& cloud, const Segmentation& segmentation, const Pose& T_base_sensor,
-                     SegmentedView& view) {
+/// Points and normals into the base frame, in blocks of points on `threads` threads.
+void TransformToBase(const Cloud& cloud, const Segmentation& segmentation,
+                     const Pose& T_base_sensor, int threads, SegmentedView& view) {
   const Eigen::Isometry3f T = T_base_sensor.ToIsometry().cast<float>();
   const Eigen::Matrix3f R = T.linear();
   view.points_base.resize(cloud.size());
   view.normals_base.resize(cloud.size());
-  for (size_t i = 0; i < cloud.size(); ++i) {
-    view.points_base[i] = T * cloud.points[i];
-    view.normals_base[i] = R * segmentation.normals_sensor[i];
-  }
+  sdk::ForEachRowBlock(static_cast<int>(cloud.size()), threads, [&](int first, int end) {
+    for (int i = first; i < end; ++i) {
+      view.points_base[i] = T * cloud.points[i];
+      view.normals_base[i] = R * segmentation.normals_sensor[i];
+    }
+  });
   view.sensor_origin_base = T.translation();
 }
 
@@ -108,7 +113,8 @@ Result<SegmentedView> SegmentView(const Cloud& cloud_sensor, const Pose& T_base_
     view.segmentation = std::move(segmentation).value();
   }
   StageTimer timer(timings, "to_base");
-  TransformToBase(cloud_sensor, view.segmentation, T_base_sensor, view);
+  TransformToBase(cloud_sensor, view.segmentation, T_base_sensor, config.segmentation.threads,
+                  view);
   FlattenSegments(view);
   view.robot_profile_json = RobotProfileToJson(profile).dump();
   return view;

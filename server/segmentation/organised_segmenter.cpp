@@ -35,6 +35,25 @@ float DistanceGate(float depth_m, const SegmentationConfig& config) {
                             config.neighbour_distance_per_depth2 * depth_m * depth_m);
 }
 
+/// Fills row v of the cells: each takes the first finite pixel of its block.
+void FillCellRow(const Cloud& cloud, const SegmentationConfig& config, int v, CellGrid& grid) {
+  for (int u = 0; u < grid.width; ++u) {
+    const int cell = grid.index(u, v);
+    for (int dv = 0; dv < grid.step && grid.pixel[cell] == kNone; ++dv) {
+      for (int du = 0; du < grid.step; ++du) {
+        const uint32_t x = u * grid.step + du, y = v * grid.step + dv;
+        if (x >= cloud.width || y >= cloud.height) continue;
+        const uint32_t p = y * cloud.width + x;
+        if (!IsFinitePoint(cloud.points[p])) continue;
+        grid.pixel[cell] = static_cast<int32_t>(p);
+        grid.xyz[cell] = cloud.points[p];
+        grid.gate_m[cell] = DistanceGate(cloud.points[p].norm(), config);
+        break;
+      }
+    }
+  }
+}
+
 CellGrid BuildCells(const Cloud& cloud, const SegmentationConfig& config) {
   CellGrid grid;
   grid.step = config.grid_step_px;
@@ -44,23 +63,9 @@ CellGrid BuildCells(const Cloud& cloud, const SegmentationConfig& config) {
   grid.pixel.assign(cells, kNone);
   grid.xyz.assign(cells, Eigen::Vector3f::Zero());
   grid.gate_m.assign(cells, 0.f);
-  for (int v = 0; v < grid.height; ++v) {
-    for (int u = 0; u < grid.width; ++u) {
-      const int cell = grid.index(u, v);
-      for (int dv = 0; dv < grid.step && grid.pixel[cell] == kNone; ++dv) {
-        for (int du = 0; du < grid.step; ++du) {
-          const uint32_t x = u * grid.step + du, y = v * grid.step + dv;
-          if (x >= cloud.width || y >= cloud.height) continue;
-          const uint32_t p = y * cloud.width + x;
-          if (!IsFinitePoint(cloud.points[p])) continue;
-          grid.pixel[cell] = static_cast<int32_t>(p);
-          grid.xyz[cell] = cloud.points[p];
-          grid.gate_m[cell] = DistanceGate(cloud.points[p].norm(), config);
-          break;
-        }
-      }
-    }
-  }
+  sdk::ForEachRowBlock(grid.height, config.threads, [&](int first_row, int end_row) {
+    for (int v = first_row; v < end_row; ++v) FillCellRow(cloud, config, v, grid);
+  });
   return grid;
 }
 

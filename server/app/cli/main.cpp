@@ -5,6 +5,7 @@
 #include <string>
 
 #include "app/cli/commands.h"
+#include "core/allocator_tuning.h"
 
 namespace {
 
@@ -35,6 +36,7 @@ int PrintUsage(FILE* out) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  affmap::TuneAllocatorForFrames();
   if (argc < 2) return PrintUsage(stderr);
   const std::string name = argv[1];
   if (name == "--help" || name == "-h" || name == "help") return PrintUsage(stdout);

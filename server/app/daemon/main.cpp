@@ -6,6 +6,7 @@
 
 #include "api/api_server.h"
 #include "app/daemon/daemon_config.h"
+#include "core/allocator_tuning.h"
 #include "service/affmap_service.h"
 
 namespace {
@@ -33,6 +34,7 @@ sigset_t BlockShutdownSignals() {
 }  // namespace
 
 int main(int argc, char** argv) {
+  affmap::TuneAllocatorForFrames();
   std::vector<std::string> args(argv + 1, argv + argc);
   if (!args.empty() && (args[0] == "--help" || args[0] == "-h")) {
     std::fputs(kUsage, stdout);
