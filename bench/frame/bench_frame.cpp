@@ -241,7 +241,7 @@ int main(int argc, char** argv) {
       "baseline_threads",
       std::to_string(affmap::bench::kNormalThreads) +
           " OpenMP threads in NormalEstimationOMP; affmap: 2 threads in normals, "
-          "pixel assignment, base transform and object evidence");
+          "pixel assignment, base transform, feature plugins and object evidence");
   benchmark::RunSpecifiedBenchmarks();
   benchmark::Shutdown();
   return 0;

@@ -1,0 +1,77 @@
+// The frame's parallel parts (cells, normals, pixel assignment, base transform, feature plugins
+// side by side, per-object evidence) split work by rows or items: the result must be the same
+// for any thread count, bit for bit.
+#include <gtest/gtest.h>
+
+#include <cstring>
+#include <filesystem>
+#include <sstream>
+
+#include "cloud_io/cloud_decode.h"
+#include "pipeline/view_pipeline.h"
+#include "synth/generator.h"
+
+namespace affmap {
+namespace {
+
+namespace fs = std::filesystem;
+
+/// Segments and describes a view with every parallel part on `threads` threads.
+struct ViewResult {
+  std::vector<int32_t> point_segment;
+  std::vector<Eigen::Vector3f> normals_base;
+  Eigen::MatrixXf features;
+};
+
+ViewResult RunView(const Cloud& cloud, const Pose& pose, const RobotProfile& profile, int threads) {
+  PipelineConfig config;
+  config.segmentation.threads = threads;
+  config.context_features_json = "{\"threads\": " + std::to_string(threads) + "}";
+  FeatureExtractor extractor;
+  EXPECT_TRUE(AddBuiltinFeatures(extractor, config).ok());
+  extractor.set_threads(threads);
+  auto view = SegmentView(cloud, pose, profile, config, nullptr);
+  EXPECT_TRUE(view.ok()) << view.status().ToString();
+  auto features = ComputeFeatures(*view, cloud, extractor, nullptr);
+  EXPECT_TRUE(features.ok()) << features.status().ToString();
+  return {view->segmentation.point_segment, view->normals_base, *features};
+}
+
+bool SameBits(const std::vector<Eigen::Vector3f>& a, const std::vector<Eigen::Vector3f>& b) {
+  return a.size() == b.size() &&
+         std::memcmp(a.data(), b.data(), a.size() * sizeof(Eigen::Vector3f)) == 0;
+}
+
+TEST(ThreadCountTest, OneTwoAndFiveThreadsGiveTheSameFrame) {
+  const fs::path out = fs::temp_directory_path() / "affmap_thread_count_test";
+  fs::remove_all(out);
+  synth::SynthOptions options;
+  options.out_dir = out;
+  options.first_seed = options.last_seed = 4343;
+  std::ostringstream progress;
+  ASSERT_TRUE(synth::GenerateScenes(options, progress).ok());
+  auto folders = FindSceneFolders({out});
+  ASSERT_TRUE(folders.ok());
+  auto scene = LoadScene(folders->front());
+  ASSERT_TRUE(scene.ok());
+  auto cloud = ReadCloudFile(scene->folder / scene->views[0].file);
+  ASSERT_TRUE(cloud.ok()) << cloud.status().ToString();
+  const Pose& pose = scene->views[0].T_base_sensor;
+
+  const ViewResult one = RunView(*cloud, pose, scene->profile, 1);
+  ASSERT_GT(one.features.rows(), 5);
+  for (int threads : {2, 5}) {
+    const ViewResult many = RunView(*cloud, pose, scene->profile, threads);
+    EXPECT_EQ(many.point_segment, one.point_segment) << threads << " threads";
+    EXPECT_TRUE(SameBits(many.normals_base, one.normals_base)) << threads << " threads";
+    ASSERT_EQ(many.features.rows(), one.features.rows());
+    EXPECT_EQ(std::memcmp(many.features.data(), one.features.data(),
+                          sizeof(float) * one.features.size()),
+              0)
+        << threads << " threads";
+  }
+  fs::remove_all(out);
+}
+
+}  // namespace
+}  // namespace affmap
