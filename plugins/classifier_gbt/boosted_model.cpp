@@ -39,8 +39,9 @@ class TreeSampler {
     }
     if (data->rows.empty()) data->rows.push_back(static_cast<int>(random_() % rows_));
     std::shuffle(all_columns_.begin(), all_columns_.end(), random_);
-    const auto take = static_cast<size_t>(
-        std::max(1.0, std::ceil(options_.column_subsample * all_columns_.size())));
+    const auto take = std::min(
+        all_columns_.size(), static_cast<size_t>(std::max(
+                                 1.0, std::ceil(options_.column_subsample * all_columns_.size()))));
     data->columns.assign(all_columns_.begin(), all_columns_.begin() + take);
     std::sort(data->columns.begin(), data->columns.end());
   }

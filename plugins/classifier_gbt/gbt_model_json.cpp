@@ -1,6 +1,7 @@
 #include "gbt_model_json.h"
 
 #include <cmath>
+#include <limits>
 #include <nlohmann/json.hpp>
 
 #include "classifier_checks.h"
@@ -33,7 +34,10 @@ json TreeToJson(const RegressionTree& tree) {
           {"value", value}};
 }
 
-bool IsFinite(const json& value) { return value.is_number() && std::isfinite(value.get<double>()); }
+/// A number a float holds without turning infinite.
+bool IsFinite(const json& value) {
+  return value.is_number() && std::abs(value.get<double>()) <= std::numeric_limits<float>::max();
+}
 
 /// A split's child index must point forward in the array, so evaluation always ends.
 bool ValidChild(const json& value, size_t node, size_t num_nodes) {
@@ -83,9 +87,16 @@ bool TreeFromJson(const json& arrays, size_t num_features, const std::string& ke
   return true;
 }
 
+/// The unsigned count under key, or 0 when it is absent or not one.
+size_t CountOrZero(const json& object, const char* key) {
+  const auto it = object.find(key);
+  return it != object.end() && it->is_number_unsigned() ? it->get<size_t>() : 0;
+}
+
 bool LabelFromJson(const json& value, size_t num_features, const std::string& key,
                    LabelEnsemble* label, std::string* error) {
-  if (!value.is_object() || !IsFinite(value.value("base_score", json()))) {
+  if (!value.is_object()) return Refuse(error, key + " must be an object");
+  if (!IsFinite(value.value("base_score", json()))) {
     return Refuse(error, key + ".base_score must be a finite number");
   }
   const json trees = value.value("trees", json());
@@ -93,7 +104,7 @@ bool LabelFromJson(const json& value, size_t num_features, const std::string& ke
     return Refuse(error, key + ".trees must be a non-empty array");
   }
   label->base_score = value["base_score"].get<double>();
-  label->positives = value.value("positives", size_t{0});
+  label->positives = CountOrZero(value, "positives");
   label->trees.resize(trees.size());
   for (size_t t = 0; t < trees.size(); ++t) {
     const std::string tree_key = key + ".trees[" + std::to_string(t) + "]";
@@ -121,16 +132,18 @@ json ModelToJson(const Model& model) {
 }
 
 bool ModelFromJson(const json& parameters, Model* model, std::string* error) {
-  if (!parameters.is_object() || parameters.value("model", std::string()) != kModelKind) {
+  const auto kind = parameters.is_object() ? parameters.find("model") : parameters.end();
+  if (kind == parameters.end() || !kind->is_string() || kind->get<std::string>() != kModelKind) {
     return Refuse(error, std::string("parameters.model must be \"") + kModelKind + "\"");
   }
-  if (parameters.value("parameters_version", 0) != kParametersVersion) {
+  const json version = parameters.value("parameters_version", json());
+  if (!version.is_number_integer() || version.get<long long>() != kParametersVersion) {
     return Refuse(error,
                   "parameters.parameters_version must be " + std::to_string(kParametersVersion));
   }
   const json num_features = parameters.value("num_features", json());
-  if (!num_features.is_number_unsigned() || num_features.get<size_t>() == 0) {
-    return Refuse(error, "parameters.num_features must be a positive integer");
+  if (!num_features.is_number_unsigned()) {
+    return Refuse(error, "parameters.num_features must be an integer >= 0");
   }
   Model loaded;
   loaded.num_features = num_features.get<size_t>();
@@ -145,9 +158,10 @@ bool ModelFromJson(const json& parameters, Model* model, std::string* error) {
       return false;
     }
   }
-  loaded.training_rows = parameters.value("training_rows", size_t{0});
+  loaded.training_rows = CountOrZero(parameters, "training_rows");
   if (parameters.contains("options") &&
       !ParseBoostOptions(parameters["options"], BoostOptions{}, &loaded.options, error)) {
+    *error = "parameters.options: " + *error;
     return false;
   }
   *model = std::move(loaded);

@@ -9,6 +9,7 @@ namespace {
 struct GradientSums {
   double gradient = 0.0;
   double hessian = 0.0;
+  int rows = 0;
 };
 
 /// The best split found for a node.
@@ -40,6 +41,7 @@ class TreeGrower {
     for (int row : rows) {
       sums.gradient += (*data_.gradients)[row];
       sums.hessian += (*data_.hessians)[row];
+      ++sums.rows;
     }
     return sums;
   }
@@ -54,15 +56,19 @@ class TreeGrower {
       GradientSums& cell = histogram_[column[row]];
       cell.gradient += (*data_.gradients)[row];
       cell.hessian += (*data_.hessians)[row];
+      ++cell.rows;
     }
     const double parent_score = Score(total, options_.l2);
     GradientSums left;
     for (int bin = 0; bin + 1 < num_bins; ++bin) {
       left.gradient += histogram_[bin].gradient;
       left.hessian += histogram_[bin].hessian;
-      const GradientSums right{total.gradient - left.gradient, total.hessian - left.hessian};
-      if (left.hessian < options_.min_child_hessian) continue;
-      if (right.hessian < options_.min_child_hessian) break;
+      left.rows += histogram_[bin].rows;
+      const GradientSums right{total.gradient - left.gradient, total.hessian - left.hessian,
+                               total.rows - left.rows};
+      // An empty side would get the leaf 0 / 0 when l2 and min_child_hessian are 0.
+      if (left.rows == 0 || left.hessian < options_.min_child_hessian) continue;
+      if (right.rows == 0 || right.hessian < options_.min_child_hessian) break;
       const double gain = Score(left, options_.l2) + Score(right, options_.l2) - parent_score;
       if (gain > best->gain) *best = {col, bin, gain};
     }

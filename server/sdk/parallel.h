@@ -6,19 +6,42 @@
 #include <algorithm>
 #include <atomic>
 #include <cstddef>
+#include <exception>
+#include <mutex>
+#include <system_error>
 #include <thread>
 #include <vector>
 
 namespace affmap::sdk {
 
-/// Runs work on `helpers` extra threads and on the caller's thread; returns when all are done.
+/// Runs work(0) on the caller's thread and work(1 .. helpers) on extra threads; returns when
+/// all are done. A part whose thread cannot start runs on the caller's thread; the first
+/// exception of any part is rethrown here once every thread has been joined.
 template <typename Work>
 void RunOnThreads(int helpers, Work&& work) {
+  std::exception_ptr first_error;
+  std::mutex error_mutex;
+  const auto guarded = [&](int part) {
+    try {
+      work(part);
+    } catch (...) {
+      std::lock_guard lock(error_mutex);
+      if (!first_error) first_error = std::current_exception();
+    }
+  };
   std::vector<std::thread> workers;
-  workers.reserve(static_cast<size_t>(std::max(helpers, 0)));
-  for (int t = 1; t <= helpers; ++t) workers.emplace_back([&work, t] { work(t); });
-  work(0);
+  std::vector<int> not_started;
+  for (int part = 1; part <= helpers; ++part) {
+    try {
+      workers.emplace_back(guarded, part);
+    } catch (const std::system_error&) {
+      not_started.push_back(part);
+    }
+  }
+  guarded(0);
+  for (int part : not_started) guarded(part);
   for (std::thread& worker : workers) worker.join();
+  if (first_error) std::rethrow_exception(first_error);
 }
 
 /// Splits rows [0, rows) into up to `threads` contiguous blocks and calls

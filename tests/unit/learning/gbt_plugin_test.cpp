@@ -160,6 +160,33 @@ TEST(GbtPluginTest, OptionsAreCheckedByName) {
   EXPECT_EQ(classifier.error(), "option learning_rate must be a finite number in (0, 1]");
 }
 
+// Without regularisation a split with an empty side would get the leaf 0 / 0: none is taken,
+// every leaf stays finite and the model loads again.
+TEST(GbtPluginTest, UnregularisedTreesStayFiniteAndLoad) {
+  std::vector<float> x;
+  std::vector<uint8_t> y;
+  for (int i = 0; i < 40; ++i) {
+    x.push_back(static_cast<float>((i * 37) % 41) / 41.0f);
+    y.push_back(static_cast<uint8_t>((i * 37) % 41 > 13 && (i * 37) % 41 < 30));
+  }
+  RawGbt classifier;
+  const json parameters = classifier.Train(
+      x, y, 40, 1, 1,
+      R"({"num_trees": 20, "max_depth": 5, "l2": 0, "min_child_hessian": 0, "row_subsample": 1})");
+  ASSERT_FALSE(parameters.is_null()) << classifier.error();
+  for (float p : classifier.Predict(x, 40, 1, 1)) EXPECT_TRUE(std::isfinite(p));
+  RawGbt loaded;
+  EXPECT_TRUE(loaded.Load(parameters)) << loaded.error();
+}
+
+TEST(GbtPluginTest, WithoutFeaturesItPredictsThePrior) {
+  RawGbt classifier;
+  ASSERT_FALSE(classifier.Train({}, {0, 0, 0, 1}, 4, 0, 1).is_null()) << classifier.error();
+  const std::vector<float> p = classifier.Predict({}, 2, 0, 1);
+  ASSERT_EQ(p.size(), 2u) << classifier.error();
+  EXPECT_NEAR(p[0], 0.25, 0.01);  // the prior, nudged by leaves fitted on row samples
+}
+
 TEST(GbtPluginTest, BadInputIsRefusedByTheSharedChecks) {
   RawGbt six_labels(R"({"num_labels": 6})");
   EXPECT_TRUE(six_labels.Train({0, 1}, {0, 1}, 2, 1, 1).is_null());

@@ -3,12 +3,15 @@
 // for any thread count, bit for bit.
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <cstring>
 #include <filesystem>
 #include <sstream>
+#include <stdexcept>
 
 #include "cloud_io/cloud_decode.h"
 #include "pipeline/view_pipeline.h"
+#include "sdk/parallel.h"
 #include "synth/generator.h"
 
 namespace affmap {
@@ -65,12 +68,30 @@ TEST(ThreadCountTest, OneTwoAndFiveThreadsGiveTheSameFrame) {
     EXPECT_EQ(many.point_segment, one.point_segment) << threads << " threads";
     EXPECT_TRUE(SameBits(many.normals_base, one.normals_base)) << threads << " threads";
     ASSERT_EQ(many.features.rows(), one.features.rows());
-    EXPECT_EQ(std::memcmp(many.features.data(), one.features.data(),
-                          sizeof(float) * one.features.size()),
-              0)
+    EXPECT_EQ(
+        std::memcmp(many.features.data(), one.features.data(), sizeof(float) * one.features.size()),
+        0)
         << threads << " threads";
   }
   fs::remove_all(out);
+}
+
+TEST(ThreadCountTest, AnExceptionOnAnyThreadReachesTheCaller) {
+  for (size_t throwing : {size_t{0}, size_t{3}}) {
+    std::atomic<int> ran{0};
+    EXPECT_THROW(sdk::ForEachIndex(4, 2,
+                                   [&](size_t i) {
+                                     ++ran;
+                                     if (i == throwing) throw std::runtime_error("item failed");
+                                   }),
+                 std::runtime_error);
+    EXPECT_GE(ran.load(), 1);
+  }
+  EXPECT_THROW(sdk::ForEachRowBlock(10, 3,
+                                    [](int first, int) {
+                                      if (first > 0) throw std::bad_alloc();
+                                    }),
+               std::bad_alloc);
 }
 
 }  // namespace
