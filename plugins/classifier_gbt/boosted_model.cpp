@@ -15,6 +15,12 @@ constexpr double kPriorClamp = 1e-4;
 
 double Sigmoid(double value) { return 1.0 / (1.0 + std::exp(-value)); }
 
+/// Where row's first feature lies in column-major features (NULL without features: the trees
+/// are then single leaves and read nothing).
+const float* RowStart(const Eigen::MatrixXf& features, Eigen::Index row) {
+  return features.cols() > 0 ? features.data() + row : nullptr;
+}
+
 /// The log-odds of the positive share of target, clamped away from 0 and 1.
 double PriorLogOdds(const TargetMatrix& targets, Eigen::Index label, size_t* positives) {
   *positives = static_cast<size_t>(targets.col(label).cast<int>().sum());
@@ -73,7 +79,7 @@ LabelEnsemble TrainLabel(const Eigen::MatrixXf& features, const BinMatrix& bins,
     ensemble.trees.push_back(GrowTree(data, options.tree));
     const RegressionTree& tree = ensemble.trees.back();
     for (int row = 0; row < rows; ++row) {
-      scores[row] += tree.Evaluate(features.data() + row, features.rows());
+      scores[row] += tree.Evaluate(RowStart(features, row), features.rows());
     }
   }
   return ensemble;
@@ -102,7 +108,7 @@ Eigen::MatrixXf PredictProbabilities(const Model& model, const Eigen::MatrixXf& 
     for (Eigen::Index row = 0; row < features.rows(); ++row) {
       double score = ensemble.base_score;
       for (const RegressionTree& tree : ensemble.trees) {
-        score += tree.Evaluate(features.data() + row, features.rows());
+        score += tree.Evaluate(RowStart(features, row), features.rows());
       }
       probabilities(row, static_cast<Eigen::Index>(label)) = static_cast<float>(Sigmoid(score));
     }

@@ -233,8 +233,7 @@ class HypothesisBuilder {
  public:
   HypothesisBuilder(const affmap_segmented_view& view, const std::vector<SegmentStats>& stats,
                     const ProfileLimits& limits, const HypothesisConfig& config)
-      : view_(view),
-        stats_(stats),
+      : stats_(stats),
         limits_(limits),
         config_(config),
         voxels_(VoxeliseSegments(view, config.voxel_m)),
@@ -487,7 +486,6 @@ class HypothesisBuilder {
     ApplyRules(object);
   }
 
-  const affmap_segmented_view& view_;
   const std::vector<SegmentStats>& stats_;
   ProfileLimits limits_;
   HypothesisConfig config_;
