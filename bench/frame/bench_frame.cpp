@@ -47,10 +47,12 @@ PreparedOrError Prepare(InputId id) {
   auto cloud = DecodeCloud(p->input->bytes);
   if (!cloud.ok()) return {nullptr, "decode: " + cloud.status().ToString()};
   p->cloud = std::move(cloud).value();
-  if (Status s = AddBuiltinFeatures(p->extractor, p->config); !s.ok()) {
-    p->pipeline_error = "features: " + s.ToString();
+  auto extractor = BuiltinFeatureExtractor(p->config);
+  if (!extractor.ok()) {
+    p->pipeline_error = "features: " + extractor.status().ToString();
     return {std::move(p), ""};
   }
+  p->extractor = std::move(extractor).value();
   auto view = SegmentView(p->cloud, p->input->T_base_sensor, p->input->profile, p->config);
   if (!view.ok()) {
     p->pipeline_error = "segment: " + view.status().ToString();

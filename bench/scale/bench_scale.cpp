@@ -37,10 +37,12 @@ struct Pipeline {
 const Pipeline& GetPipeline() {
   static const std::unique_ptr<Pipeline> pipeline = [] {
     auto p = std::make_unique<Pipeline>();
-    if (Status s = AddBuiltinFeatures(p->extractor, p->config); !s.ok()) {
-      p->error = "features: " + s.ToString();
+    auto extractor = BuiltinFeatureExtractor(p->config);
+    if (!extractor.ok()) {
+      p->error = "features: " + extractor.status().ToString();
       return p;
     }
+    p->extractor = std::move(extractor).value();
     auto file = EmbeddedDefaultModel();
     if (!file.ok()) {
       p->error = "no embedded model: " + file.status().ToString();

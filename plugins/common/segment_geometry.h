@@ -43,6 +43,19 @@ inline int64_t VoxelKey(int x, int y, int z) {
   return (((x + kOffset) & kMask) << 42) | (((y + kOffset) & kMask) << 21) |
          ((z + kOffset) & kMask);
 }
+/// The cell of a VoxelKey.
+inline Eigen::Vector3i VoxelOfKey(int64_t key) {
+  constexpr int64_t kOffset = 1 << 20, kMask = (1 << 21) - 1;
+  return Eigen::Vector3i(static_cast<int>(((key >> 42) & kMask) - kOffset),
+                         static_cast<int>(((key >> 21) & kMask) - kOffset),
+                         static_cast<int>((key & kMask) - kOffset));
+}
+/// What VoxelKey adds for a cell offset: VoxelKey(x + dx, y + dy, z + dz) equals
+/// VoxelKey(x, y, z) + VoxelKeyOffset(dx, dy, dz) while every coordinate stays in its 21 bits, so
+/// sorted keys shifted by an offset stay sorted.
+inline int64_t VoxelKeyOffset(int dx, int dy, int dz) {
+  return int64_t{dx} * (int64_t{1} << 42) + int64_t{dy} * (int64_t{1} << 21) + dz;
+}
 /// The voxel of a point at a resolution.
 Eigen::Vector3i VoxelOf(const Eigen::Vector3f& p, float resolution_m);
 

@@ -15,6 +15,13 @@ namespace affmap::plugins {
 template <typename Item>
 class VoxelIndex {
  public:
+  /// One key's items: items()[first .. first + count).
+  struct Run {
+    int64_t key = 0;
+    uint32_t first = 0;
+    uint32_t count = 0;
+  };
+
   /// Groups the items by key, keeping their given order within a key.
   explicit VoxelIndex(std::vector<std::pair<int64_t, Item>> keyed) {
     std::stable_sort(keyed.begin(), keyed.end(),
@@ -28,24 +35,26 @@ class VoxelIndex {
       if (i == 0 || keyed[i].first != keyed[i - 1].first) Insert(keyed[i].first);
       items_.push_back(keyed[i].second);
       ++slots_[last_slot_].count;
+      ++runs_.back().count;
     }
   }
+
+  /// Every key's run, in increasing key order: a scan over them reads memory in order.
+  std::span<const Run> runs() const { return runs_; }
+  /// The items of a run.
+  std::span<const Item> items(const Run& run) const { return {items_.data() + run.first, run.count}; }
 
   /// The items of a key, empty when it has none.
   std::span<const Item> Find(int64_t key) const {
     for (size_t slot = Hash(key) & mask_;; slot = (slot + 1) & mask_) {
       const Slot& s = slots_[slot];
       if (s.count == 0) return {};
-      if (s.key == key) return {items_.data() + s.first, s.count};
+      if (s.key == key) return items(s);
     }
   }
 
  private:
-  struct Slot {
-    int64_t key = 0;
-    uint32_t first = 0;
-    uint32_t count = 0;  ///< 0: empty slot
-  };
+  using Slot = Run;  ///< a hash slot: a run, or empty when its count is 0
 
   static size_t Hash(int64_t key) {
     return static_cast<size_t>((static_cast<uint64_t>(key) * 0x9E3779B97F4A7C15ull) >> 20);
@@ -56,9 +65,11 @@ class VoxelIndex {
     while (slots_[slot].count != 0) slot = (slot + 1) & mask_;
     slots_[slot] = {key, static_cast<uint32_t>(items_.size()), 0};
     last_slot_ = slot;
+    runs_.push_back({key, static_cast<uint32_t>(items_.size()), 0});
   }
 
   std::vector<Slot> slots_;
+  std::vector<Run> runs_;
   std::vector<Item> items_;
   size_t mask_ = 0;
   size_t last_slot_ = 0;

@@ -2,11 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <numeric>
 #include <set>
 #include <tuple>
 #include <unordered_map>
-#include <unordered_set>
 
 #include "sdk/parallel.h"
 #include "voxel_index.h"
@@ -62,45 +62,65 @@ class OccupancyGrid {
   std::span<const CellEntry> At(const Eigen::Vector3i& c) const {
     return cells_.Find(VoxelKey(c.x(), c.y(), c.z()));
   }
+  /// Every occupied cell's run of entries, in increasing key order.
+  auto runs() const { return cells_.runs(); }
+  /// A run's entries.
+  std::span<const CellEntry> items(const VoxelIndex<CellEntry>::Run& run) const {
+    return cells_.items(run);
+  }
 
  private:
   VoxelIndex<CellEntry> cells_;
 };
 
-/// The cell offsets of a half of the 26-neighbourhood plus the cell itself: a pair of adjacent
-/// voxels is met from one of its two voxels.
+/// The offsets of half of the 26-neighbourhood: of two adjacent cells, one is the other's
+/// neighbour by exactly one of these.
 std::vector<Eigen::Vector3i> HalfNeighbourhood() {
   std::vector<Eigen::Vector3i> offsets;
   for (int dz = -1; dz <= 1; ++dz)
     for (int dy = -1; dy <= 1; ++dy)
       for (int dx = -1; dx <= 1; ++dx) {
-        if (std::make_tuple(dz, dy, dx) >= std::make_tuple(0, 0, 0))
-          offsets.emplace_back(dx, dy, dz);
+        if (std::make_tuple(dz, dy, dx) > std::make_tuple(0, 0, 0)) offsets.emplace_back(dx, dy, dz);
       }
   return offsets;
 }
 
-/// Pairs (a, b), a < b, of segments with voxels in the same or adjacent cells, sorted.
-std::vector<std::pair<uint32_t, uint32_t>> AdjacentPairs(const std::vector<SegmentVoxel>& voxels,
-                                                         const OccupancyGrid& grid) {
+/// Appends (a, b), a < b, for the entries of two cells (or of one cell, when same) whose
+/// segments differ.
+void AppendSegmentPairs(std::span<const CellEntry> cell, std::span<const CellEntry> other,
+                        bool same, std::vector<std::pair<uint32_t, uint32_t>>& pairs) {
+  for (size_t i = 0; i < cell.size(); ++i) {
+    for (size_t j = same ? i + 1 : 0; j < other.size(); ++j) {
+      const uint32_t a = cell[i].segment, b = other[j].segment;
+      if (a != b) pairs.emplace_back(std::min(a, b), std::max(a, b));
+    }
+  }
+}
+
+/// Pairs (a, b), a < b, of segments with voxels in the same or adjacent cells, sorted. Per
+/// offset, one merge of the sorted cell keys with themselves shifted: reads memory in order,
+/// where a hash lookup per cell and offset waits on a cache miss.
+std::vector<std::pair<uint32_t, uint32_t>> AdjacentPairs(const OccupancyGrid& grid) {
   static const std::vector<Eigen::Vector3i> kOffsets = HalfNeighbourhood();
-  // Voxels come grouped by segment: met_by[b] == a + 1 once a's voxels have met b.
-  uint32_t num_segments = 0;
-  for (const SegmentVoxel& v : voxels) num_segments = std::max(num_segments, v.segment + 1);
-  std::vector<uint32_t> met_by(num_segments, 0);
+  const auto runs = grid.runs();
   std::vector<std::pair<uint32_t, uint32_t>> pairs;
-  for (const SegmentVoxel& v : voxels) {
-    for (const Eigen::Vector3i& offset : kOffsets) {
-      for (const CellEntry& entry : grid.At(v.cell + offset)) {
-        const uint32_t other = entry.segment;
-        if (other == v.segment || met_by[other] == v.segment + 1) continue;
-        met_by[other] = v.segment + 1;
-        pairs.emplace_back(std::min(v.segment, other), std::max(v.segment, other));
+  for (const auto& run : runs) AppendSegmentPairs(grid.items(run), grid.items(run), true, pairs);
+  for (const Eigen::Vector3i& offset : kOffsets) {
+    const int64_t delta = VoxelKeyOffset(offset.x(), offset.y(), offset.z());
+    size_t j = 0;
+    for (const auto& run : runs) {
+      const int64_t target = run.key + delta;
+      while (j < runs.size() && runs[j].key < target) ++j;
+      if (j == runs.size()) break;
+      if (runs[j].key == target) {
+        AppendSegmentPairs(grid.items(run), grid.items(runs[j]), false, pairs);
       }
     }
   }
+  const size_t raw = pairs.size();
   std::sort(pairs.begin(), pairs.end());
   pairs.erase(std::unique(pairs.begin(), pairs.end()), pairs.end());
+  fprintf(stderr, "DEBUG runs %zu raw %zu pairs %zu\n", runs.size(), raw, pairs.size());
   return pairs;
 }
 
@@ -245,6 +265,7 @@ class HypothesisBuilder {
     GroupSegments();
     CollectCells();
     sdk::ForEachIndex(out_.objects.size(), config_.threads, [this](size_t o) {
+      MeasureFootprint(static_cast<int>(o));
       if (!out_.objects[o].is_static) MeasureEvidence(static_cast<int>(o));
     });
     return std::move(out_);
@@ -267,7 +288,7 @@ class HypothesisBuilder {
   void GroupSegments() {
     UnionFind components(stats_.size());
     std::vector<std::pair<uint32_t, uint32_t>> support;  // (lower, upper)
-    for (auto [a, b] : AdjacentPairs(voxels_, grid_)) {
+    for (auto [a, b] : AdjacentPairs(grid_)) {
       if (!Movable(a) || !Movable(b)) continue;
       const float tolerance = config_.stack_tolerance_m;
       if (PassesThroughSurface(stats_[a], stats_[b], tolerance) ||
@@ -318,16 +339,23 @@ class HypothesisBuilder {
     }
   }
 
+  /// Each object's cells (once per cell, in key order), the points of its footprint (a cell's
+  /// mean of the object's lowest segment there) and its height range.
   void CollectCells() {
     object_cells_.assign(out_.objects.size(), {});
-    std::vector<std::unordered_set<int64_t>> seen(out_.objects.size());
-    std::vector<std::vector<Eigen::Vector2f>> footprint_points(out_.objects.size());
-    for (const SegmentVoxel& v : voxels_) {
-      const int o = out_.segment_object[v.segment];
-      if (seen[o].insert(VoxelKey(v.cell.x(), v.cell.y(), v.cell.z())).second) {
-        object_cells_[o].push_back(v.cell);
+    footprint_points_.assign(out_.objects.size(), {});
+    std::vector<size_t> last_run(out_.objects.size(), SIZE_MAX);  // the run an object last met
+    const auto runs = grid_.runs();
+    for (size_t r = 0; r < runs.size(); ++r) {
+      for (const CellEntry& entry : grid_.items(runs[r])) {  // in segment order
+        const int o = out_.segment_object[entry.segment];
+        if (last_run[o] == r) continue;
+        last_run[o] = r;
+        object_cells_[o].push_back(VoxelOfKey(runs[r].key));
         // Cells at floor level are as often floor the grouping took in as the object's feet.
-        if (v.mean.z() >= config_.ignore_below_z_m) footprint_points[o].push_back(v.mean.head<2>());
+        if (entry.mean.z() >= config_.ignore_below_z_m) {
+          footprint_points_[o].push_back(entry.mean.head<2>());
+        }
       }
     }
     for (size_t o = 0; o < out_.objects.size(); ++o) {
@@ -338,11 +366,14 @@ class HypothesisBuilder {
         object.z_min_m = std::min(object.z_min_m, stats_[s].min.z());
         object.z_max_m = std::max(object.z_max_m, stats_[s].max.z());
       }
-      const Footprint footprint =
-          MinimalRectangle(footprint_points[o], config_.footprint_trim_fraction);
-      object.footprint_long_m = footprint.long_m;
-      object.footprint_short_m = footprint.short_m;
     }
+  }
+
+  void MeasureFootprint(int o) {
+    const Footprint footprint =
+        MinimalRectangle(footprint_points_[o], config_.footprint_trim_fraction);
+    out_.objects[o].footprint_long_m = footprint.long_m;
+    out_.objects[o].footprint_short_m = footprint.short_m;
   }
 
   /// True when segment s belongs to an object that may block object o: not the floor, not o,
@@ -494,6 +525,7 @@ class HypothesisBuilder {
   ViewHypotheses out_;
   std::vector<std::set<int>> supporters_, load_;
   std::vector<std::vector<Eigen::Vector3i>> object_cells_;
+  std::vector<std::vector<Eigen::Vector2f>> footprint_points_;
 };
 
 }  // namespace

@@ -15,3 +15,4 @@ add_library(affmap_api STATIC
   routes_service.cpp
 )
 target_link_libraries(affmap_api PUBLIC affmap_service PkgConfig::HTTPLIB PRIVATE affmap_schema)
+target_compile_definitions(affmap_api PRIVATE AFFMAP_VERSION="${PROJECT_VERSION}")

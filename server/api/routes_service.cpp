@@ -67,7 +67,7 @@ void ApiServer::RegisterServiceRoutes() {
         std::chrono::duration<double>(std::chrono::steady_clock::now() - started_).count();
     WriteJson(res, service_.draining() ? 503 : 200,
               nlohmann::json{{"status", service_.draining() ? "draining" : "ok"},
-                             {"version", "0.2.0"},
+                             {"version", AFFMAP_VERSION},
                              {"uptime_s", uptime},
                              {"maps", service_.ListMaps().size()},
                              {"queue_depth", service_.QueueDepth()}}

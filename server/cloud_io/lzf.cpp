@@ -1,6 +1,7 @@
 #include "cloud_io/lzf.h"
 
 #include <algorithm>
+#include <cstring>
 #include <new>
 #include <string>
 
@@ -59,21 +60,23 @@ size_t MatchLength(std::span<const uint8_t> in, size_t ref, size_t pos) {
 
 Result<std::vector<uint8_t>> DecompressUnguarded(std::span<const uint8_t> in,
                                                  size_t expected_size) {
-  std::vector<uint8_t> out;
   // A stream cannot expand more than kMaxExpansion times: a short stream claiming a huge size
   // fails before a huge allocation.
-  out.reserve(std::min(expected_size, in.size() * kMaxExpansion));
+  std::vector<uint8_t> out(std::min(expected_size, in.size() * kMaxExpansion));
+  uint8_t* const begin = out.data();
+  uint8_t* const end = begin + out.size();
+  uint8_t* op = begin;
   size_t ip = 0;
   while (ip < in.size()) {
     const uint32_t ctrl = in[ip++];
     if (ctrl < kMaxLiteralRun) {
       const size_t run = ctrl + 1;
       if (run > in.size() - ip) return CorruptStream(ip, "literal run past the end of the input");
-      if (run > expected_size - out.size()) {
+      if (run > static_cast<size_t>(end - op)) {
         return CorruptStream(ip, "expands beyond " + std::to_string(expected_size) + " bytes");
       }
-      out.insert(out.end(), in.begin() + static_cast<ptrdiff_t>(ip),
-                 in.begin() + static_cast<ptrdiff_t>(ip + run));
+      std::memcpy(op, in.data() + ip, run);
+      op += run;
       ip += run;
       continue;
     }
@@ -86,19 +89,25 @@ Result<std::vector<uint8_t>> DecompressUnguarded(std::span<const uint8_t> in,
     if (ip >= in.size()) return CorruptStream(ip, "back reference cut off");
     offset += in[ip++];
     length += 2;
-    if (offset + 1 > out.size()) {
+    if (offset + 1 > static_cast<size_t>(op - begin)) {
       return CorruptStream(ip, "back reference before the start of the output");
     }
-    if (length > expected_size - out.size()) {
+    if (length > static_cast<size_t>(end - op)) {
       return CorruptStream(ip, "expands beyond " + std::to_string(expected_size) + " bytes");
     }
-    // Byte by byte: a reference may overlap the bytes it produces (a run).
-    size_t ref = out.size() - offset - 1;
-    for (size_t i = 0; i < length; ++i) out.push_back(out[ref + i]);
+    const uint8_t* ref = op - offset - 1;
+    if (offset + 1 >= length) {
+      std::memcpy(op, ref, length);
+      op += length;
+    } else {
+      // Byte by byte: the reference overlaps the bytes it produces (a run).
+      for (size_t i = 0; i < length; ++i) *op++ = ref[i];
+    }
   }
-  if (out.size() != expected_size) {
+  const auto produced = static_cast<size_t>(op - begin);
+  if (produced != expected_size) {
     return Status(ErrorCode::kInvalidArgument,
-                  "corrupt LZF stream: expands to " + std::to_string(out.size()) +
+                  "corrupt LZF stream: expands to " + std::to_string(produced) +
                       " bytes, expected " + std::to_string(expected_size));
   }
   return out;

@@ -200,12 +200,23 @@ const affmap_plugin_descriptor* DefaultClassifierDescriptor() {
   return classifier_logreg_descriptor();
 }
 
+std::vector<const affmap_plugin_descriptor*> BuiltinClassifierDescriptors() {
+  return {classifier_logreg_descriptor(), classifier_gbt_descriptor()};
+}
+
 const affmap_plugin_descriptor* BuiltinClassifierDescriptor(const std::string& name) {
-  for (const affmap_plugin_descriptor* builtin :
-       {classifier_logreg_descriptor(), classifier_gbt_descriptor()}) {
+  for (const affmap_plugin_descriptor* builtin : BuiltinClassifierDescriptors()) {
     if (name == builtin->name) return builtin;
   }
   return nullptr;
+}
+
+std::string BuiltinClassifierNames(const std::string& separator) {
+  std::string names;
+  for (const affmap_plugin_descriptor* builtin : BuiltinClassifierDescriptors()) {
+    names += (names.empty() ? "" : separator) + builtin->name;
+  }
+  return names;
 }
 
 }  // namespace affmap

@@ -72,8 +72,12 @@ class Classifier {
 
 /// The descriptor of the default classifier, classifier_logreg (linked in statically).
 const affmap_plugin_descriptor* DefaultClassifierDescriptor();
-/// The built-in classifier of that name (classifier_logreg or classifier_gbt), else NULL.
+/// The statically linked classifier plugins, the default first.
+std::vector<const affmap_plugin_descriptor*> BuiltinClassifierDescriptors();
+/// The built-in classifier of that name (one of BuiltinClassifierDescriptors), else NULL.
 const affmap_plugin_descriptor* BuiltinClassifierDescriptor(const std::string& name);
+/// The built-in classifiers' names joined by separator ("classifier_logreg|classifier_gbt").
+std::string BuiltinClassifierNames(const std::string& separator);
 
 /// Checks that a descriptor is a classifier plugin this host can drive (ABI and vtable).
 Status CheckClassifierDescriptor(const affmap_plugin_descriptor* descriptor);

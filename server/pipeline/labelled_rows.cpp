@@ -1,5 +1,6 @@
 #include "pipeline/labelled_rows.h"
 
+#include <nlohmann/json.hpp>
 #include <ostream>
 #include <unordered_map>
 
@@ -71,6 +72,13 @@ Result<LabelledRows> BuildLabelledRows(const std::vector<std::filesystem::path>&
     if (!scene.ok()) return scene.status();
     if (scene->objects.empty()) {
       return Status(ErrorCode::kInvalidArgument, scene_folders[i].string() + " has no labelled objects");
+    }
+    if (i == 0) {
+      buffer.rows.profile = scene->profile;
+    } else if (RobotProfileToJson(scene->profile) != RobotProfileToJson(buffer.rows.profile)) {
+      return Status(ErrorCode::kInvalidArgument,
+                    scene_folders[i].string() + " is labelled for another robot profile than " +
+                        scene_folders[0].string() + ": one model serves one profile");
     }
     const int scene_index = static_cast<int>(buffer.rows.scene_names.size());
     buffer.rows.scene_names.push_back(scene->name);

@@ -29,6 +29,7 @@ struct LabelledRows {
   std::vector<RowOrigin> origin;    ///< one per row
   std::vector<std::string> scene_names;
   std::vector<std::string> feature_names;
+  RobotProfile profile;  ///< the profile every scene's labels were computed with
 };
 
 /// The majority object id per segment over labelled points (label != 0); 0 when none.
@@ -36,7 +37,8 @@ std::vector<uint32_t> MajorityObjectPerSegment(const Segmentation& segmentation,
                                                const std::vector<uint32_t>& point_labels);
 
 /// Builds rows from labelled scene folders. Segments whose majority object is missing from
-/// scene.json or marked "evaluate": false are left out. Progress lines go to `progress`.
+/// scene.json or marked "evaluate": false are left out. Scenes labelled for different robot
+/// profiles are an error. Progress lines go to `progress`.
 Result<LabelledRows> BuildLabelledRows(const std::vector<std::filesystem::path>& scene_folders,
                                        const FeatureExtractor& extractor,
                                        const PipelineConfig& config, std::ostream& progress);

@@ -8,11 +8,11 @@ namespace affmap {
 Result<ModelEvaluation> EvaluateModel(const std::vector<std::filesystem::path>& scene_folders,
                                       const ModelFile& model_file, const PipelineConfig& config,
                                       std::ostream& progress) {
-  FeatureExtractor extractor;
-  if (Status added = AddBuiltinFeatures(extractor, config); !added.ok()) return added;
-  auto model = AffordanceModel::Create(model_file, extractor.feature_names());
+  auto extractor = BuiltinFeatureExtractor(config);
+  if (!extractor.ok()) return extractor.status();
+  auto model = AffordanceModel::Create(model_file, extractor->feature_names());
   if (!model.ok()) return model.status();
-  auto rows = BuildLabelledRows(scene_folders, extractor, config, progress);
+  auto rows = BuildLabelledRows(scene_folders, *extractor, config, progress);
   if (!rows.ok()) return rows.status();
   auto probabilities = model->Predict(rows->features);
   if (!probabilities.ok()) return probabilities.status();

@@ -23,7 +23,6 @@ constexpr SegmentationKey kSegmentationKeys[] = {
     {"min_segment_points", &SegmentationConfig::min_segment_points},
     {"min_residual_points", &SegmentationConfig::min_residual_points},
     {"unorganised_neighbours", &SegmentationConfig::unorganised_neighbours},
-    {"threads", &SegmentationConfig::threads},
 };
 
 Status ReadSegmentation(const nlohmann::json& j, SegmentationConfig& config) {
@@ -68,7 +67,15 @@ Result<PipelineConfig> PipelineConfigFromJson(const nlohmann::json& j) {
     } else if (key == "features_context") {
       config.context_features_json = value.dump();
     } else if (key == "use_color_features") {
+      if (!value.is_boolean()) {
+        return Status(ErrorCode::kInvalidValue, "use_color_features must be true or false");
+      }
       config.use_color_features = value.get<bool>();
+    } else if (key == "threads") {
+      if (!value.is_number_integer() || value.get<long long>() < 1 || value.get<long long>() > 16) {
+        return Status(ErrorCode::kInvalidValue, "threads must be an integer in [1, 16]");
+      }
+      config.threads = value.get<int>();
     } else {
       return Status(ErrorCode::kInvalidValue, "unknown pipeline config key \"" + key + "\"");
     }

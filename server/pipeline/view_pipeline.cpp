@@ -59,6 +59,15 @@ void FlattenSegments(SegmentedView& view) {
   }
 }
 
+/// The context plugin's config with the pipeline's thread count, unless it sets its own (or is
+/// not an object, which the plugin refuses itself).
+std::string WithThreads(const std::string& plugin_config_json, int threads) {
+  nlohmann::json config = nlohmann::json::parse(plugin_config_json, nullptr, false);
+  if (!config.is_object() || config.contains("threads")) return plugin_config_json;
+  config["threads"] = threads;
+  return config.dump();
+}
+
 }  // namespace
 
 const affmap_plugin_descriptor* BuiltinFeatureDescriptor(const std::string& name) {
@@ -73,7 +82,8 @@ Status AddPipelineFeatures(FeatureExtractor& extractor, const PipelineConfig& co
   std::vector<std::pair<std::string, std::string>> plugins = {
       {"features_paper", config.paper_features_json}};
   if (config.use_color_features) plugins.emplace_back("features_color", config.color_features_json);
-  plugins.emplace_back("features_context", config.context_features_json);
+  plugins.emplace_back("features_context", WithThreads(config.context_features_json, config.threads));
+  extractor.set_threads(config.threads);
   for (const auto& [name, plugin_config] : plugins) {
     const affmap_plugin_descriptor* descriptor = lookup(name);
     if (descriptor == nullptr) {
@@ -84,8 +94,13 @@ Status AddPipelineFeatures(FeatureExtractor& extractor, const PipelineConfig& co
   return Status::Ok();
 }
 
-Status AddBuiltinFeatures(FeatureExtractor& extractor, const PipelineConfig& config) {
-  return AddPipelineFeatures(extractor, config, BuiltinFeatureDescriptor);
+Result<FeatureExtractor> BuiltinFeatureExtractor(const PipelineConfig& config) {
+  FeatureExtractor extractor;
+  if (Status added = AddPipelineFeatures(extractor, config, BuiltinFeatureDescriptor);
+      !added.ok()) {
+    return added;
+  }
+  return extractor;
 }
 
 affmap_segmented_view SegmentedView::AbiView(const std::vector<uint32_t>& rgb) const {
@@ -108,12 +123,14 @@ Result<SegmentedView> SegmentView(const Cloud& cloud_sensor, const Pose& T_base_
   SegmentedView view;
   {
     StageTimer timer(timings, "segment");
-    auto segmentation = SegmentCloud(cloud_sensor, config.segmentation);
+    SegmentationConfig segmentation_config = config.segmentation;
+    segmentation_config.threads = config.threads;
+    auto segmentation = SegmentCloud(cloud_sensor, segmentation_config);
     if (!segmentation.ok()) return segmentation.status();
     view.segmentation = std::move(segmentation).value();
   }
   StageTimer timer(timings, "to_base");
-  TransformToBase(cloud_sensor, view.segmentation, T_base_sensor, config.segmentation.threads,
+  TransformToBase(cloud_sensor, view.segmentation, T_base_sensor, config.threads,
                   view);
   FlattenSegments(view);
   view.robot_profile_json = RobotProfileToJson(profile).dump();

@@ -27,10 +27,16 @@ struct PipelineConfig {
   std::string color_features_json = "{}";    ///< configuration of features_color
   std::string context_features_json = "{}";  ///< configuration of features_context
   bool use_color_features = true;
+  /// Threads for the work of one view that splits without changing its result: the organised
+  /// segmentation's cells, normals and pixel assignment, the base transform, the feature plugins
+  /// side by side, and features_context's per-object evidence (unless its config sets
+  /// "threads"). It overrides segmentation.threads. 1-16.
+  int threads = 2;
 };
 
 /// Reads {"segmentation": {...}, "features_paper": {...}, "features_color": {...},
-/// "features_context": {...}, "use_color_features": bool}; unknown keys are errors.
+/// "features_context": {...}, "use_color_features": bool, "threads": int}; unknown keys are
+/// errors.
 Result<PipelineConfig> PipelineConfigFromJson(const nlohmann::json& json);
 
 /// Finds a feature plugin's descriptor by name (nullptr when there is none).
@@ -45,8 +51,8 @@ const affmap_plugin_descriptor* BuiltinFeatureDescriptor(const std::string& name
 Status AddPipelineFeatures(FeatureExtractor& extractor, const PipelineConfig& config,
                            const FeaturePluginLookup& lookup);
 
-/// AddPipelineFeatures with the statically linked built-in plugins.
-Status AddBuiltinFeatures(FeatureExtractor& extractor, const PipelineConfig& config);
+/// An extractor of the pipeline's statically linked built-in feature plugins.
+Result<FeatureExtractor> BuiltinFeatureExtractor(const PipelineConfig& config);
 
 /// A segmented view in the base frame, with everything the feature plugins read.
 struct SegmentedView {

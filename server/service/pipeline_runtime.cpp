@@ -19,9 +19,9 @@ Result<std::unique_ptr<PipelineRuntime>> PipelineRuntime::Create(const ServiceCo
       !added.ok()) {
     return added;
   }
-  for (const char* name : {"classifier_logreg", "classifier_gbt"}) {
-    if (host.Find(AFFMAP_PLUGIN_CLASSIFIER, name) != nullptr) continue;
-    runtime->warnings_.push_back(std::string("classifier plugin ") + name +
+  for (const affmap_plugin_descriptor* builtin : BuiltinClassifierDescriptors()) {
+    if (host.Find(AFFMAP_PLUGIN_CLASSIFIER, builtin->name) != nullptr) continue;
+    runtime->warnings_.push_back(std::string("classifier plugin ") + builtin->name +
                                  " not found in the plugin folders: using the built-in copy");
   }
   return runtime;

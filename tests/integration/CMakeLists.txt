@@ -30,6 +30,7 @@ target_compile_definitions(affmap_itest_support PRIVATE
   AFFMAPD_BIN_DEFAULT="${itest_server_bin}"
   AFFMAP_BUILTIN_PLUGIN_DIR="${AFFMAP_PLUGIN_OUTPUT_DIR}"
   AFFMAP_TEST_PLUGIN_DIR="${CMAKE_BINARY_DIR}/test-plugins")
+target_compile_definitions(affmap_itest_support PUBLIC AFFMAP_VERSION="${PROJECT_VERSION}")
 
 affmap_add_test(affmapd_api_test
   SOURCES

@@ -89,6 +89,7 @@ TEST_F(ApiTest, UploadAnswers201WithLocation) {
 TEST_F(ApiTest, HealthzOk) {
   json health = GetJson("/healthz", "health.schema.json");
   EXPECT_EQ(health["status"], "ok");
+  EXPECT_EQ(health["version"], AFFMAP_VERSION);  // the project's version, as affmap --version
   EXPECT_GE(health["maps"].get<int>(), 1);
 }
 

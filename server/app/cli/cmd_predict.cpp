@@ -31,7 +31,7 @@ int RunPredict(const Args& args) {
   if (!scene.ok()) return Failure("predict", scene.status());
   auto model_file = LoadModelOrDefault(parsed->value("model"));
   if (!model_file.ok()) return Failure("predict", model_file.status());
-  auto extractor = MakeDefaultExtractor(options.pipeline);
+  auto extractor = BuiltinFeatureExtractor(options.pipeline);
   if (!extractor.ok()) return Failure("predict", extractor.status());
   auto model = AffordanceModel::Create(*model_file, extractor->feature_names());
   if (!model.ok()) return Failure("predict", model.status());

@@ -14,9 +14,14 @@
 namespace affmap::cli {
 namespace {
 
-const char* kUsage =
-    "affmap train --scenes DIR... --out MODEL [--folds K] [--classifier classifier_logreg|"
-    "classifier_gbt] [--l2 LAMBDA] [--options JSON] [--rows-csv FILE] [--config FILE]";
+std::string Usage() {
+  return "affmap train --scenes DIR... --out MODEL [--folds K] [--classifier " +
+         BuiltinClassifierNames("|") +
+         "] [--l2 LAMBDA] [--options JSON] [--rows-csv FILE] [--config FILE]\n"
+         "  --l2: the weights' L2 penalty (logistic regression) or the leaf values' (boosted "
+         "trees)\n"
+         "  --options: the classifier's own training options, a JSON object (--l2 on top)";
+}
 
 /// The classifier's training options: --options (a JSON object), then --l2 on top.
 Result<nlohmann::json> TrainingOptions(const ParsedArgs& parsed) {
@@ -38,13 +43,12 @@ Result<nlohmann::json> TrainingOptions(const ParsedArgs& parsed) {
   return options;
 }
 
-ModelFile DescribeModel(const LabelledRows& rows, const Classifier& classifier,
-                        const RobotProfile& profile) {
+ModelFile DescribeModel(const LabelledRows& rows, const Classifier& classifier) {
   ModelFile model;
   model.classifier_name = classifier.name();
   model.classifier_version = classifier.version();
   model.feature_names = rows.feature_names;
-  model.robot_profile = profile;
+  model.robot_profile = rows.profile;
   model.training.scenes = rows.scene_names;
   model.training.segments = rows.truth.size();
   model.training.created_at = CurrentUtcTimestamp();
@@ -77,24 +81,25 @@ Status WriteRowsCsv(const std::string& path, const LabelledRows& rows,
 int RunTrain(const Args& args) {
   auto parsed = ParsedArgs::Parse(
       args, {"scenes", "out", "folds", "classifier", "l2", "options", "rows-csv", "config"});
-  if (!parsed.ok()) return UsageError("train", parsed.status().message(), kUsage);
+  if (!parsed.ok()) return UsageError("train", parsed.status().message(), Usage());
   const auto scenes = parsed->values("scenes");
   const auto out = parsed->value("out");
   auto folds = parsed->integer("folds", 4);
-  if (scenes.empty() || !out) return UsageError("train", "--scenes and --out are required", kUsage);
-  if (!folds.ok()) return UsageError("train", folds.status().message(), kUsage);
+  if (scenes.empty() || !out) return UsageError("train", "--scenes and --out are required", Usage());
+  if (!folds.ok()) return UsageError("train", folds.status().message(), Usage());
   auto options = TrainingOptions(*parsed);
-  if (!options.ok()) return UsageError("train", options.status().message(), kUsage);
-  const std::string classifier_name = parsed->value("classifier").value_or("classifier_logreg");
+  if (!options.ok()) return UsageError("train", options.status().message(), Usage());
+  const std::string classifier_name =
+      parsed->value("classifier").value_or(DefaultClassifierDescriptor()->name);
   const affmap_plugin_descriptor* descriptor = BuiltinClassifierDescriptor(classifier_name);
   if (descriptor == nullptr) {
-    return UsageError("train", "unknown classifier '" + classifier_name + "'", kUsage);
+    return UsageError("train", "unknown classifier '" + classifier_name + "'", Usage());
   }
 
   auto loaded_config = LoadPipelineConfig(*parsed);
   if (!loaded_config.ok()) return Failure("train", loaded_config.status());
   const PipelineConfig config = *loaded_config;
-  auto extractor = MakeDefaultExtractor(config);
+  auto extractor = BuiltinFeatureExtractor(config);
   if (!extractor.ok()) return Failure("train", extractor.status());
   auto rows = LoadLabelledRows(scenes, *extractor, config);
   if (!rows.ok()) return Failure("train", rows.status());
@@ -120,8 +125,7 @@ int RunTrain(const Args& args) {
   if (Status trained = classifier->Train(rows->features, rows->truth, *options); !trained.ok()) {
     return Failure("train", trained);
   }
-  auto scene = LoadScene(*FindSceneFolders({scenes.front()})->begin());
-  ModelFile model = DescribeModel(*rows, *classifier, scene.ok() ? scene->profile : RobotProfile{});
+  ModelFile model = DescribeModel(*rows, *classifier);
   model.metrics = metrics;
   if (Status saved = SaveModelFile(model, *out); !saved.ok()) return Failure("train", saved);
   std::fprintf(stderr, "model written to %s\n", out->c_str());

@@ -18,12 +18,6 @@ Result<PipelineConfig> LoadPipelineConfig(const ParsedArgs& args) {
   }
 }
 
-Result<FeatureExtractor> MakeDefaultExtractor(const PipelineConfig& config) {
-  FeatureExtractor extractor;
-  if (Status status = AddBuiltinFeatures(extractor, config); !status.ok()) return status;
-  return extractor;
-}
-
 Result<LabelledRows> LoadLabelledRows(const std::vector<std::string>& roots,
                                       const FeatureExtractor& extractor,
                                       const PipelineConfig& config) {

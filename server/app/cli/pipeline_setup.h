@@ -1,4 +1,4 @@
-// What several commands share: the pipeline's feature extractor and labelled rows of scenes.
+// What several commands share: the pipeline's configuration and labelled rows of scenes.
 #pragma once
 
 #include <filesystem>
@@ -11,9 +11,6 @@ namespace affmap::cli {
 
 /// The pipeline configuration of --config FILE (JSON), or the defaults when absent.
 Result<PipelineConfig> LoadPipelineConfig(const ParsedArgs& args);
-
-/// The built-in feature plugins with the default pipeline configuration.
-Result<FeatureExtractor> MakeDefaultExtractor(const PipelineConfig& config);
 
 /// Labelled rows of every scene under the given roots (scene folders or folders of them).
 Result<LabelledRows> LoadLabelledRows(const std::vector<std::string>& roots,

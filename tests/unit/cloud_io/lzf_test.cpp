@@ -40,6 +40,11 @@ TEST(LzfTest, DecodesLongOverlappingReference) {
   Result<std::vector<uint8_t>> out = LzfDecompress(stream, 11);
   ASSERT_TRUE(out.ok()) << out.status().ToString();
   EXPECT_EQ(out.value(), Bytes("xxxxxxxxxxx"));
+  // "ab", then length 3 + 2 = 5 at distance 2: the copy reads bytes it writes itself.
+  const std::vector<uint8_t> pattern = {0x01, 'a', 'b', 0x60, 0x01};
+  Result<std::vector<uint8_t>> repeated = LzfDecompress(pattern, 7);
+  ASSERT_TRUE(repeated.ok()) << repeated.status().ToString();
+  EXPECT_EQ(repeated.value(), Bytes("abababa"));
 }
 
 TEST(LzfTest, RoundTripsEmptyShortRandomAndRepetitiveData) {

@@ -7,7 +7,7 @@
 #include "learning/metrics.h"
 #include "pipeline/labelled_rows.h"
 #include "pipeline/scene_prediction.h"
-#include "synth/generator.h"
+#include "generated_scene.h"
 
 namespace affmap {
 namespace {
@@ -15,26 +15,17 @@ namespace {
 namespace fs = std::filesystem;
 
 TEST(ScenePredictionTest, DefaultModelPredictsAGeneratedScene) {
-  const fs::path out = fs::temp_directory_path() / "affmap_pipeline_test";
-  fs::remove_all(out);
-  synth::SynthOptions options;
-  options.out_dir = out;
-  options.first_seed = options.last_seed = 4242;  // not among the default model's seeds
-  std::ostringstream progress;
-  ASSERT_TRUE(synth::GenerateScenes(options, progress).ok());
-  auto folders = FindSceneFolders({out});
-  ASSERT_TRUE(folders.ok());
-  auto scene = LoadScene(folders->front());
-  ASSERT_TRUE(scene.ok());
+  const Scene scene = GeneratedScene(4242, "affmap_pipeline_test");  // not a default-model seed
+  ASSERT_FALSE(scene.views.empty());
 
   ScenePredictionOptions prediction_options;
-  FeatureExtractor extractor;
-  ASSERT_TRUE(AddBuiltinFeatures(extractor, prediction_options.pipeline).ok());
+  auto extractor = BuiltinFeatureExtractor(prediction_options.pipeline);
+  ASSERT_TRUE(extractor.ok()) << extractor.status().ToString();
   auto model_file = EmbeddedDefaultModel();
   ASSERT_TRUE(model_file.ok()) << model_file.status().ToString();
-  auto model = AffordanceModel::Create(*model_file, extractor.feature_names());
+  auto model = AffordanceModel::Create(*model_file, extractor->feature_names());
   ASSERT_TRUE(model.ok()) << model.status().ToString();
-  auto prediction = PredictScene(*scene, extractor, *model, prediction_options);
+  auto prediction = PredictScene(scene, *extractor, *model, prediction_options);
   ASSERT_TRUE(prediction.ok()) << prediction.status().ToString();
   ASSERT_EQ(prediction->views.size(), 2u);
   for (const auto& view : prediction->views) {
@@ -50,7 +41,8 @@ TEST(ScenePredictionTest, DefaultModelPredictsAGeneratedScene) {
 
   // Against the scene's own labels the default model beats the paper's plain re-implementation
   // (class-weighted average 0.72 precision) on this unseen scene.
-  auto rows = BuildLabelledRows(*folders, extractor, prediction_options.pipeline, progress);
+  std::ostringstream progress;
+  auto rows = BuildLabelledRows({scene.folder}, *extractor, prediction_options.pipeline, progress);
   ASSERT_TRUE(rows.ok()) << rows.status().ToString();
   auto probabilities = model->Predict(rows->features);
   ASSERT_TRUE(probabilities.ok());
@@ -58,7 +50,30 @@ TEST(ScenePredictionTest, DefaultModelPredictsAGeneratedScene) {
   ASSERT_TRUE(table.ok());
   EXPECT_GT(table->average_weighted.precision, 0.80);
   EXPECT_GT(table->average_weighted.recall, 0.80);
-  fs::remove_all(out);
+  fs::remove_all(scene.folder.parent_path());
+}
+
+TEST(ScenePredictionTest, RowsOfScenesLabelledForDifferentProfilesAreRefused) {
+  RobotProfile small_robot;
+  small_robot.name = "small";
+  small_robot.lift_max_height_m = 0.4;
+  const Scene pr2 = GeneratedScene(4244, "affmap_profile_test_a");
+  const Scene small = GeneratedScene(4245, "affmap_profile_test_b", small_robot);
+  ASSERT_FALSE(pr2.views.empty());
+  ASSERT_FALSE(small.views.empty());
+  auto extractor = BuiltinFeatureExtractor(PipelineConfig{});
+  ASSERT_TRUE(extractor.ok());
+  std::ostringstream progress;
+  auto one = BuildLabelledRows({small.folder}, *extractor, PipelineConfig{}, progress);
+  ASSERT_TRUE(one.ok()) << one.status().ToString();
+  EXPECT_EQ(one->profile.name, "small");  // the model trained on them records this profile
+  EXPECT_DOUBLE_EQ(one->profile.lift_max_height_m, 0.4);
+  auto mixed =
+      BuildLabelledRows({pr2.folder, small.folder}, *extractor, PipelineConfig{}, progress);
+  ASSERT_FALSE(mixed.ok());
+  EXPECT_NE(mixed.status().message().find("another robot profile"), std::string::npos);
+  fs::remove_all(pr2.folder.parent_path());
+  fs::remove_all(small.folder.parent_path());
 }
 
 TEST(ScenePredictionTest, ModelRefusesAnotherFeatureLayout) {

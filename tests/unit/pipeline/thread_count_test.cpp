@@ -12,7 +12,7 @@
 #include "cloud_io/cloud_decode.h"
 #include "pipeline/view_pipeline.h"
 #include "sdk/parallel.h"
-#include "synth/generator.h"
+#include "generated_scene.h"
 
 namespace affmap {
 namespace {
@@ -28,14 +28,12 @@ struct ViewResult {
 
 ViewResult RunView(const Cloud& cloud, const Pose& pose, const RobotProfile& profile, int threads) {
   PipelineConfig config;
-  config.segmentation.threads = threads;
-  config.context_features_json = "{\"threads\": " + std::to_string(threads) + "}";
-  FeatureExtractor extractor;
-  EXPECT_TRUE(AddBuiltinFeatures(extractor, config).ok());
-  extractor.set_threads(threads);
+  config.threads = threads;
+  auto extractor = BuiltinFeatureExtractor(config);
+  EXPECT_TRUE(extractor.ok()) << extractor.status().ToString();
   auto view = SegmentView(cloud, pose, profile, config, nullptr);
   EXPECT_TRUE(view.ok()) << view.status().ToString();
-  auto features = ComputeFeatures(*view, cloud, extractor, nullptr);
+  auto features = ComputeFeatures(*view, cloud, *extractor, nullptr);
   EXPECT_TRUE(features.ok()) << features.status().ToString();
   return {view->segmentation.point_segment, view->normals_base, *features};
 }
@@ -46,25 +44,16 @@ bool SameBits(const std::vector<Eigen::Vector3f>& a, const std::vector<Eigen::Ve
 }
 
 TEST(ThreadCountTest, OneTwoAndFiveThreadsGiveTheSameFrame) {
-  const fs::path out = fs::temp_directory_path() / "affmap_thread_count_test";
-  fs::remove_all(out);
-  synth::SynthOptions options;
-  options.out_dir = out;
-  options.first_seed = options.last_seed = 4343;
-  std::ostringstream progress;
-  ASSERT_TRUE(synth::GenerateScenes(options, progress).ok());
-  auto folders = FindSceneFolders({out});
-  ASSERT_TRUE(folders.ok());
-  auto scene = LoadScene(folders->front());
-  ASSERT_TRUE(scene.ok());
-  auto cloud = ReadCloudFile(scene->folder / scene->views[0].file);
+  const Scene scene = GeneratedScene(4343, "affmap_thread_count_test");
+  ASSERT_FALSE(scene.views.empty());
+  auto cloud = ReadCloudFile(scene.folder / scene.views[0].file);
   ASSERT_TRUE(cloud.ok()) << cloud.status().ToString();
-  const Pose& pose = scene->views[0].T_base_sensor;
+  const Pose& pose = scene.views[0].T_base_sensor;
 
-  const ViewResult one = RunView(*cloud, pose, scene->profile, 1);
+  const ViewResult one = RunView(*cloud, pose, scene.profile, 1);
   ASSERT_GT(one.features.rows(), 5);
   for (int threads : {2, 5}) {
-    const ViewResult many = RunView(*cloud, pose, scene->profile, threads);
+    const ViewResult many = RunView(*cloud, pose, scene.profile, threads);
     EXPECT_EQ(many.point_segment, one.point_segment) << threads << " threads";
     EXPECT_TRUE(SameBits(many.normals_base, one.normals_base)) << threads << " threads";
     ASSERT_EQ(many.features.rows(), one.features.rows());
@@ -73,7 +62,7 @@ TEST(ThreadCountTest, OneTwoAndFiveThreadsGiveTheSameFrame) {
         0)
         << threads << " threads";
   }
-  fs::remove_all(out);
+  fs::remove_all(scene.folder.parent_path());
 }
 
 TEST(ThreadCountTest, AnExceptionOnAnyThreadReachesTheCaller) {
