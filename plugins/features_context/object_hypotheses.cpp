@@ -5,7 +5,6 @@
 #include <cstdint>
 #include <numeric>
 #include <set>
-#include <tuple>
 #include <unordered_map>
 
 #include "sdk/parallel.h"
@@ -73,22 +72,13 @@ class OccupancyGrid {
   VoxelIndex<CellEntry> cells_;
 };
 
-/// The offsets of half of the 26-neighbourhood: of two adjacent cells, one is the other's
-/// neighbour by exactly one of these.
-std::vector<Eigen::Vector3i> HalfNeighbourhood() {
-  std::vector<Eigen::Vector3i> offsets;
-  for (int dz = -1; dz <= 1; ++dz)
-    for (int dy = -1; dy <= 1; ++dy)
-      for (int dx = -1; dx <= 1; ++dx) {
-        if (std::make_tuple(dz, dy, dx) > std::make_tuple(0, 0, 0)) offsets.emplace_back(dx, dy, dz);
-      }
-  return offsets;
-}
-
 /// Appends (a, b), a < b, for the entries of two cells (or of one cell, when same) whose
 /// segments differ.
 void AppendSegmentPairs(std::span<const CellEntry> cell, std::span<const CellEntry> other,
                         bool same, std::vector<std::pair<uint32_t, uint32_t>>& pairs) {
+  if (!same && cell.size() == 1 && other.size() == 1 && cell[0].segment == other[0].segment) {
+    return;  // the common case inside a segment
+  }
   for (size_t i = 0; i < cell.size(); ++i) {
     for (size_t j = same ? i + 1 : 0; j < other.size(); ++j) {
       const uint32_t a = cell[i].segment, b = other[j].segment;
@@ -97,30 +87,52 @@ void AppendSegmentPairs(std::span<const CellEntry> cell, std::span<const CellEnt
   }
 }
 
-/// Pairs (a, b), a < b, of segments with voxels in the same or adjacent cells, sorted. Per
-/// offset, one merge of the sorted cell keys with themselves shifted: reads memory in order,
-/// where a hash lookup per cell and offset waits on a cache miss.
+/// For sorted keys and an offset, the index of the first key >= keys[i] + offset, per i. A merge
+/// whose steps do not branch on the data, whose comparisons are as unpredictable as the geometry.
+void LowerBoundsOfShifted(std::span<const int64_t> keys, int64_t offset,
+                          std::vector<uint32_t>& lower) {
+  const size_t n = keys.size();
+  lower.assign(n, static_cast<uint32_t>(n));
+  size_t i = 0, j = 0;
+  while (i < n && j < n) {
+    lower[i] = static_cast<uint32_t>(j);
+    const bool found = keys[i] + offset <= keys[j];
+    i += found;
+    j += !found;
+  }
+}
+
+/// Pairs (a, b), a < b, of segments with voxels in the same or adjacent cells, sorted. Half of
+/// the 26 neighbours of a cell are met from the cell: the one above it, and the three cells at
+/// z - 1 .. z + 1 of the columns (x + 1, y), (x - 1, y + 1), (x, y + 1) and (x + 1, y + 1). A
+/// column's three are consecutive keys, found for every cell by one merge of the sorted keys with
+/// themselves shifted: memory read in order, where a hash lookup per neighbour waits on a miss.
 std::vector<std::pair<uint32_t, uint32_t>> AdjacentPairs(const OccupancyGrid& grid) {
-  static const std::vector<Eigen::Vector3i> kOffsets = HalfNeighbourhood();
+  constexpr int kColumns[4][2] = {{1, 0}, {-1, 1}, {0, 1}, {1, 1}};
   const auto runs = grid.runs();
+  const size_t n = runs.size();
+  std::vector<int64_t> keys(n);
+  for (size_t r = 0; r < n; ++r) keys[r] = runs[r].key;
   std::vector<std::pair<uint32_t, uint32_t>> pairs;
-  for (const auto& run : runs) AppendSegmentPairs(grid.items(run), grid.items(run), true, pairs);
-  for (const Eigen::Vector3i& offset : kOffsets) {
-    const int64_t delta = VoxelKeyOffset(offset.x(), offset.y(), offset.z());
-    size_t j = 0;
-    for (const auto& run : runs) {
-      const int64_t target = run.key + delta;
-      while (j < runs.size() && runs[j].key < target) ++j;
-      if (j == runs.size()) break;
-      if (runs[j].key == target) {
-        AppendSegmentPairs(grid.items(run), grid.items(runs[j]), false, pairs);
+  for (size_t r = 0; r < n; ++r) {
+    AppendSegmentPairs(grid.items(runs[r]), grid.items(runs[r]), true, pairs);
+    if (r + 1 < n && keys[r + 1] == keys[r] + VoxelKeyOffset(0, 0, 1)) {
+      AppendSegmentPairs(grid.items(runs[r]), grid.items(runs[r + 1]), false, pairs);
+    }
+  }
+  std::vector<uint32_t> lower;
+  for (const auto& column : kColumns) {
+    const int64_t centre = VoxelKeyOffset(column[0], column[1], 0);
+    LowerBoundsOfShifted(keys, centre - 1, lower);
+    for (size_t r = 0; r < n; ++r) {
+      for (size_t k = lower[r]; k < std::min<size_t>(n, lower[r] + 3); ++k) {
+        if (keys[k] > keys[r] + centre + 1) break;
+        AppendSegmentPairs(grid.items(runs[r]), grid.items(runs[k]), false, pairs);
       }
     }
   }
-  const size_t raw = pairs.size();
   std::sort(pairs.begin(), pairs.end());
   pairs.erase(std::unique(pairs.begin(), pairs.end()), pairs.end());
-  fprintf(stderr, "DEBUG runs %zu raw %zu pairs %zu\n", runs.size(), raw, pairs.size());
   return pairs;
 }
 
