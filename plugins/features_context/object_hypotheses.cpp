@@ -53,10 +53,15 @@ std::vector<std::pair<int64_t, CellEntry>> KeyedEntries(const std::vector<Segmen
   return keyed;
 }
 
-/// Which segments occupy each voxel, and where their points lie in it.
+/// The key of a cell's vertical column: its VoxelKey without the z bits.
+int64_t ColumnKey(int64_t voxel_key) { return voxel_key & ~((int64_t{1} << 21) - 1); }
+
+/// Which segments occupy each voxel, and where their points lie in it; and the occupied cells of
+/// each vertical column, bottom up.
 class OccupancyGrid {
  public:
-  explicit OccupancyGrid(const std::vector<SegmentVoxel>& voxels) : cells_(KeyedEntries(voxels)) {}
+  explicit OccupancyGrid(const std::vector<SegmentVoxel>& voxels)
+      : cells_(KeyedEntries(voxels)), columns_(KeyedColumns(cells_)) {}
   /// The segments in a cell, in segment order (empty when none).
   std::span<const CellEntry> At(const Eigen::Vector3i& c) const {
     return cells_.Find(VoxelKey(c.x(), c.y(), c.z()));
@@ -67,9 +72,24 @@ class OccupancyGrid {
   std::span<const CellEntry> items(const VoxelIndex<CellEntry>::Run& run) const {
     return cells_.items(run);
   }
+  /// The indices into runs() of the occupied cells of c's column, by increasing z.
+  std::span<const uint32_t> Column(const Eigen::Vector3i& c) const {
+    return columns_.Find(ColumnKey(VoxelKey(c.x(), c.y(), c.z())));
+  }
 
  private:
+  static std::vector<std::pair<int64_t, uint32_t>> KeyedColumns(
+      const VoxelIndex<CellEntry>& cells) {
+    std::vector<std::pair<int64_t, uint32_t>> keyed;
+    keyed.reserve(cells.runs().size());
+    for (size_t r = 0; r < cells.runs().size(); ++r) {
+      keyed.emplace_back(ColumnKey(cells.runs()[r].key), static_cast<uint32_t>(r));
+    }
+    return keyed;
+  }
+
   VoxelIndex<CellEntry> cells_;
+  VoxelIndex<uint32_t> columns_;
 };
 
 /// Appends (a, b), a < b, for the entries of two cells (or of one cell, when same) whose
@@ -403,12 +423,22 @@ class HypothesisBuilder {
     return (cell.z() + 0.5f) * config_.voxel_m < config_.ignore_below_z_m;
   }
 
-  /// True when the cell, above the ignored floor band, holds a segment that may block object o.
-  bool Blocks(int o, const Eigen::Vector3i& cell, bool walls_block = true) const {
-    if (InIgnoredBand(cell)) return false;
-    const auto& entries = grid_.At(cell);
-    return std::any_of(entries.begin(), entries.end(),
-                       [&](const CellEntry& e) { return MayBlock(o, e.segment, walls_block); });
+  /// How many cells of the column of `cell`, from cell.z() + first_dz to cell.z() + last_dz and
+  /// above the ignored floor band, hold a segment that may block object o (walls too). One
+  /// lookup of the column, not one per cell: the sweeps over a table top's air are most lookups.
+  int BlockingCellsAbove(int o, const Eigen::Vector3i& cell, int first_dz, int last_dz) const {
+    int count = 0;
+    const auto runs = grid_.runs();
+    for (uint32_t r : grid_.Column(cell)) {
+      const Eigen::Vector3i occupied = VoxelOfKey(runs[r].key);
+      const int dz = occupied.z() - cell.z();
+      if (dz > last_dz) break;
+      if (dz < first_dz || InIgnoredBand(occupied)) continue;
+      const auto entries = grid_.items(runs[r]);
+      count += std::any_of(entries.begin(), entries.end(),
+                           [&](const CellEntry& e) { return MayBlock(o, e.segment, true); });
+    }
+    return count;
   }
 
   /// True when the cell `above` holds another object (not a supporter, its load or a wall)
@@ -475,8 +505,7 @@ class HypothesisBuilder {
             first_hit_m = std::min(first_hit_m, std::max(gap_m, 0.f));
           }
           if (k > steps || cell.z() < top_cell - 1) continue;
-          for (int j = 1; j <= above_steps; ++j)
-            hits_above += Blocks(o, moved + Eigen::Vector3i(0, 0, j));
+          hits_above += BlockingCellsAbove(o, moved, 1, above_steps);
         }
       }
       object.push_hits[d] = hits;
