@@ -78,11 +78,15 @@ struct OffsetMoments {
   float x = 0, y = 0, z = 0, xx = 0, xy = 0, xz = 0, yy = 0, yz = 0, zz = 0;
   int count = 0;
 
-  void Add(float dx, float dy, float dz) {
-    x += dx, y += dy, z += dz;
-    xx += dx * dx, xy += dx * dy, xz += dx * dz;
-    yy += dy * dy, yz += dy * dz, zz += dz * dz;
-    ++count;
+  /// Adds the offset when take is set, without a branch: adding w * d with w = 0 leaves every
+  /// sum as it was (the offsets are finite), with w = 1 it is the plain sum, bit for bit.
+  void AddIf(bool take, float dx, float dy, float dz) {
+    const float w = take ? 1.f : 0.f;
+    const float wx = w * dx, wy = w * dy, wz = w * dz;
+    x += wx, y += wy, z += wz;
+    xx += wx * dx, xy += wx * dy, xz += wx * dz;
+    yy += wy * dy, yz += wy * dz, zz += wz * dz;
+    count += take;
   }
   Eigen::Matrix3f Outer() const {
     Eigen::Matrix3f outer;
@@ -99,11 +103,10 @@ OffsetMoments WindowMoments(const CellGrid& grid, int u, int v, int radius, floa
   OffsetMoments moments;
   for (int y = std::max(0, v - radius); y <= std::min(grid.height - 1, v + radius); ++y) {
     for (int cell = grid.index(x0, y); cell <= grid.index(x1, y); ++cell) {
-      if (!grid.valid(cell)) continue;
+      // Invalid cells hold (0, 0, 0): finite, and gated out by the validity test.
       const float dx = grid.xyz[cell].x() - centre.x(), dy = grid.xyz[cell].y() - centre.y(),
                   dz = grid.xyz[cell].z() - centre.z();
-      if (dx * dx + dy * dy + dz * dz > gate2) continue;
-      moments.Add(dx, dy, dz);
+      moments.AddIf(grid.valid(cell) && dx * dx + dy * dy + dz * dz <= gate2, dx, dy, dz);
     }
   }
   return moments;
