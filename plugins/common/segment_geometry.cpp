@@ -83,24 +83,72 @@ Eigen::Vector3i VoxelOf(const Eigen::Vector3f& p, float resolution_m) {
           static_cast<int>(std::floor(p.z() / resolution_m))};
 }
 
+namespace {
+
+/// Voxel key -> index, for one segment at a time: open addressing in arrays sized once for the
+/// largest segment, emptied by moving to the next segment's stamp instead of clearing.
+class SegmentCellSlots {
+ public:
+  explicit SegmentCellSlots(size_t max_cells) {
+    size_t capacity = 16;
+    while (capacity < 2 * max_cells) capacity *= 2;
+    mask_ = capacity - 1;
+    keys_.resize(capacity);
+    values_.resize(capacity);
+    stamps_.assign(capacity, 0);
+  }
+  /// Forgets every key (the next segment starts).
+  void NextSegment() { ++stamp_; }
+  /// The index stored for key, or stores and returns value when the key is new (inserted set).
+  uint32_t FindOrInsert(int64_t key, uint32_t value, bool* inserted) {
+    size_t slot = (static_cast<uint64_t>(key) * 0x9E3779B97F4A7C15ull >> 20) & mask_;
+    while (stamps_[slot] == stamp_) {
+      if (keys_[slot] == key) {
+        *inserted = false;
+        return values_[slot];
+      }
+      slot = (slot + 1) & mask_;
+    }
+    stamps_[slot] = stamp_;
+    keys_[slot] = key;
+    values_[slot] = value;
+    *inserted = true;
+    return value;
+  }
+
+ private:
+  std::vector<int64_t> keys_;
+  std::vector<uint32_t> values_;
+  std::vector<uint32_t> stamps_;
+  uint32_t stamp_ = 1;
+  size_t mask_ = 0;
+};
+
+}  // namespace
+
 std::vector<SegmentVoxel> VoxeliseSegments(const affmap_segmented_view& view, float resolution_m) {
+  size_t largest = 0;
+  for (size_t s = 0; s < view.num_segments; ++s) {
+    largest = std::max<size_t>(largest, view.segment_offsets[s + 1] - view.segment_offsets[s]);
+  }
+  SegmentCellSlots slots(largest);
   std::vector<SegmentVoxel> voxels;
-  std::unordered_map<int64_t, uint32_t> slot;  // voxel key -> index in voxels, per segment
   std::vector<int> counts;
   for (size_t s = 0; s < view.num_segments; ++s) {
-    slot.clear();
+    slots.NextSegment();
     const size_t first = voxels.size();
     for (uint32_t i = view.segment_offsets[s]; i < view.segment_offsets[s + 1]; ++i) {
       const Eigen::Vector3f p = SegmentPoint(view, view.segment_points[i]);
       const Eigen::Vector3i cell = VoxelOf(p, resolution_m);
-      auto [it, inserted] = slot.try_emplace(VoxelKey(cell.x(), cell.y(), cell.z()),
-                                             static_cast<uint32_t>(voxels.size()));
+      bool inserted = false;
+      const uint32_t v = slots.FindOrInsert(VoxelKey(cell.x(), cell.y(), cell.z()),
+                                            static_cast<uint32_t>(voxels.size()), &inserted);
       if (inserted) {
         voxels.push_back({cell, p, static_cast<uint32_t>(s)});
         counts.push_back(1);
       } else {
-        voxels[it->second].mean += p;
-        ++counts[it->second];
+        voxels[v].mean += p;
+        ++counts[v];
       }
     }
     for (size_t v = first; v < voxels.size(); ++v) voxels[v].mean /= static_cast<float>(counts[v]);
