@@ -20,6 +20,16 @@ constexpr uint32_t kMinMatchLength = 3;
 constexpr int kHashBits = 14;
 constexpr size_t kMaxExpansion = kMaxMatchLength / 3 + 1;  // 3 stream bytes give 264 bytes
 
+constexpr size_t kBlock = 16;
+constexpr size_t kCopySlack = kBlock;
+
+/// Copies length bytes in whole 16-byte blocks, writing up to 15 bytes past dst + length. Safe
+/// for an overlapping source at least 16 bytes behind dst: each block reads what earlier blocks
+/// wrote, as a byte-by-byte copy would.
+void CopyBlocks(uint8_t* dst, const uint8_t* src, size_t length) {
+  for (size_t i = 0; i < length; i += kBlock) std::memcpy(dst + i, src + i, kBlock);
+}
+
 Status CorruptStream(size_t position, const std::string& what) {
   return Status(ErrorCode::kInvalidArgument,
                 "corrupt LZF stream at byte " + std::to_string(position) + ": " + what);
@@ -62,9 +72,11 @@ Result<std::vector<uint8_t>> DecompressUnguarded(std::span<const uint8_t> in,
                                                  size_t expected_size) {
   // A stream cannot expand more than kMaxExpansion times: a short stream claiming a huge size
   // fails before a huge allocation.
-  std::vector<uint8_t> out(std::min(expected_size, in.size() * kMaxExpansion));
+  const size_t capacity = std::min(expected_size, in.size() * kMaxExpansion);
+  // kCopySlack bytes past the end let short copies move whole 16-byte blocks.
+  std::vector<uint8_t> out(capacity + kCopySlack);
   uint8_t* const begin = out.data();
-  uint8_t* const end = begin + out.size();
+  uint8_t* const end = begin + capacity;
   uint8_t* op = begin;
   size_t ip = 0;
   while (ip < in.size()) {
@@ -75,7 +87,11 @@ Result<std::vector<uint8_t>> DecompressUnguarded(std::span<const uint8_t> in,
       if (run > static_cast<size_t>(end - op)) {
         return CorruptStream(ip, "expands beyond " + std::to_string(expected_size) + " bytes");
       }
-      std::memcpy(op, in.data() + ip, run);
+      if (in.size() - ip >= kMaxLiteralRun) {
+        CopyBlocks(op, in.data() + ip, run);  // may write up to 16 bytes past: the slack
+      } else {
+        std::memcpy(op, in.data() + ip, run);
+      }
       op += run;
       ip += run;
       continue;
@@ -96,8 +112,8 @@ Result<std::vector<uint8_t>> DecompressUnguarded(std::span<const uint8_t> in,
       return CorruptStream(ip, "expands beyond " + std::to_string(expected_size) + " bytes");
     }
     const uint8_t* ref = op - offset - 1;
-    if (offset + 1 >= length) {
-      std::memcpy(op, ref, length);
+    if (offset + 1 >= kBlock) {
+      CopyBlocks(op, ref, length);  // each block reads bytes written before it
       op += length;
     } else {
       // Byte by byte: the reference overlaps the bytes it produces (a run).
@@ -110,6 +126,7 @@ Result<std::vector<uint8_t>> DecompressUnguarded(std::span<const uint8_t> in,
                   "corrupt LZF stream: expands to " + std::to_string(produced) +
                       " bytes, expected " + std::to_string(expected_size));
   }
+  out.resize(produced);
   return out;
 }
 
