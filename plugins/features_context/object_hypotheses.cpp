@@ -252,7 +252,9 @@ std::pair<float, float> TrimmedRange(std::vector<float>& values, float trim_frac
       std::min((n - 1) / 2, static_cast<size_t>(trim_fraction * static_cast<float>(n)));
   std::nth_element(values.begin(), values.begin() + cut, values.end());
   const float low = values[cut];
-  std::nth_element(values.begin(), values.begin() + (n - 1 - cut), values.end());
+  // Everything after position cut is at least low: the upper cut lies among those.
+  const auto upper_part = values.begin() + static_cast<ptrdiff_t>(std::min(cut + 1, n - 1 - cut));
+  std::nth_element(upper_part, values.begin() + (n - 1 - cut), values.end());
   return {low, values[n - 1 - cut]};
 }
 

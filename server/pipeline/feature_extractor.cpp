@@ -1,6 +1,8 @@
 #include "pipeline/feature_extractor.h"
 
+#include <chrono>
 #include <cmath>
+#include <numeric>
 
 #include "sdk/parallel.h"
 
@@ -41,7 +43,12 @@ FeaturePluginInstance::~FeaturePluginInstance() { descriptor_->destroy(instance_
 Status FeaturePluginInstance::Compute(const affmap_segmented_view& view, float* out) const {
   char text[kErrorCapacity] = "";
   affmap_error err{text, sizeof(text)};
-  if (descriptor_->features->compute(instance_, &view, out, &err) != 0) {
+  const auto start = std::chrono::steady_clock::now();
+  const int failed = descriptor_->features->compute(instance_, &view, out, &err);
+  last_compute_ms_.store(
+      std::chrono::duration<float, std::milli>(std::chrono::steady_clock::now() - start).count(),
+      std::memory_order_relaxed);
+  if (failed != 0) {
     return Status(ErrorCode::kInternal, "feature plugin " + plugin_name_ + " failed: " + text);
   }
   return Status::Ok();
@@ -62,7 +69,15 @@ Result<Eigen::MatrixXf> FeatureExtractor::Compute(const affmap_segmented_view& v
   if (view.num_segments == 0) return features;  // nothing to describe
   std::vector<std::vector<float>> blocks(plugins_.size());
   std::vector<Status> statuses(plugins_.size());
-  sdk::ForEachIndex(plugins_.size(), threads_, [&](size_t p) {
+  // The slowest plugin of the last view starts first, so that the others share the other thread
+  // instead of waiting behind it. The columns keep the plugins' order.
+  std::vector<size_t> start_order(plugins_.size());
+  std::iota(start_order.begin(), start_order.end(), 0);
+  std::stable_sort(start_order.begin(), start_order.end(), [&](size_t a, size_t b) {
+    return plugins_[a]->last_compute_ms() > plugins_[b]->last_compute_ms();
+  });
+  sdk::ForEachIndex(plugins_.size(), threads_, [&](size_t i) {
+    const size_t p = start_order[i];
     blocks[p].assign(view.num_segments * plugins_[p]->feature_names().size(), 0.f);
     statuses[p] = plugins_[p]->Compute(view, blocks[p].data());
   });

@@ -1,8 +1,9 @@
-// The feature plugins of a pipeline, run side by side on up to two threads; their columns
-// concatenated in the order they were added.
+// The feature plugins of a pipeline, run side by side on up to two threads (the slowest first);
+// their columns concatenated in the order they were added.
 #pragma once
 
 #include <Eigen/Core>
+#include <atomic>
 #include <memory>
 #include <string>
 #include <vector>
@@ -26,6 +27,8 @@ class FeaturePluginInstance {
   const std::vector<std::string>& feature_names() const { return names_; }
   /// Writes num_segments x feature_names().size() values, row-major.
   Status Compute(const affmap_segmented_view& view, float* out) const;
+  /// Milliseconds the last Compute took (0 before the first): a scheduling hint.
+  float last_compute_ms() const { return last_compute_ms_.load(std::memory_order_relaxed); }
 
  private:
   FeaturePluginInstance(const affmap_plugin_descriptor* descriptor, void* instance);
@@ -33,6 +36,7 @@ class FeaturePluginInstance {
   void* instance_;
   std::string plugin_name_;
   std::vector<std::string> names_;
+  mutable std::atomic<float> last_compute_ms_{0.f};
 };
 
 /// The ordered feature plugins of a pipeline.
