@@ -1,5 +1,7 @@
 #include "cloud_io/pcd_reader.h"
 
+#include <bit>
+#include <cstring>
 #include <new>
 #include <string>
 #include <vector>
@@ -21,19 +23,35 @@ void ForEachValue(const PointData& data, size_t field, size_t points, Store stor
   for (size_t i = 0; i < points; ++i) store(i, data.bytes.data() + column.base + i * column.stride);
 }
 
+/// Stores one float per point from a field, through store(i, value): float32 fields (nearly
+/// all clouds) load directly, other types through LoadScalar's conversion.
+template <typename Store>
+void ForEachFloat(const PcdField& field, const PointData& data, size_t f, size_t points,
+                  Store store) {
+  static_assert(std::endian::native == std::endian::little, "the fast path reads host floats");
+  if (field.scalar == ScalarType::kFloat32) {
+    ForEachValue(data, f, points, [&](size_t i, const uint8_t* p) {
+      float value;
+      std::memcpy(&value, p, sizeof value);  // PCD data is little-endian, as this host
+      store(i, value);
+    });
+    return;
+  }
+  ForEachValue(data, f, points, [&](size_t i, const uint8_t* p) {
+    store(i, static_cast<float>(LoadScalar(p, field.scalar, false)));
+  });
+}
+
 void FillChannel(const PcdField& field, FieldRole role, size_t f, const PointData& data,
                  Cloud& cloud, size_t& negative_labels) {
   const size_t n = cloud.points.size();
-  auto as_float = [&field](const uint8_t* p) {
-    return static_cast<float>(LoadScalar(p, field.scalar, false));
-  };
   switch (role) {
     case FieldRole::kX:
     case FieldRole::kY:
     case FieldRole::kZ: {
       const int axis = static_cast<int>(role) - static_cast<int>(FieldRole::kX);
-      ForEachValue(data, f, n,
-                   [&](size_t i, const uint8_t* p) { cloud.points[i][axis] = as_float(p); });
+      ForEachFloat(field, data, f, n,
+                   [&](size_t i, float value) { cloud.points[i][axis] = value; });
       break;
     }
     case FieldRole::kRgb:
@@ -56,8 +74,8 @@ void FillChannel(const PcdField& field, FieldRole role, size_t f, const PointDat
     case FieldRole::kNormalZ: {
       const int axis = static_cast<int>(role) - static_cast<int>(FieldRole::kNormalX);
       cloud.normals.resize(n);
-      ForEachValue(data, f, n,
-                   [&](size_t i, const uint8_t* p) { cloud.normals[i][axis] = as_float(p); });
+      ForEachFloat(field, data, f, n,
+                   [&](size_t i, float value) { cloud.normals[i][axis] = value; });
       break;
     }
     case FieldRole::kSkipped:
