@@ -264,40 +264,64 @@ int32_t RegroupResidual(const CellGrid& grid, std::vector<int32_t>& region, int3
   return num_regions;
 }
 
-/// The region of the nearest of the own and adjacent cells' points within their distance gate,
-/// or kNone.
-int32_t NearestRegion(const CellGrid& grid, const std::vector<int32_t>& region,
-                      const Eigen::Vector3f& point, int u, int v) {
-  int32_t best = kNone;
-  float best_distance2 = std::numeric_limits<float>::max();
+/// A cell that can give its region to a pixel: its point, squared gate and region.
+struct RegionCandidate {
+  Eigen::Vector3f point;
+  float gate2;
+  int32_t region;
+};
+
+/// The cells around cell (u, v), itself included, that have a region, in row order.
+int GatherCandidates(const CellGrid& grid, const std::vector<int32_t>& region, int u, int v,
+                     RegionCandidate (&out)[9]) {
+  int count = 0;
   for (int cv = std::max(0, v - 1); cv <= std::min(grid.height - 1, v + 1); ++cv) {
     for (int cu = std::max(0, u - 1); cu <= std::min(grid.width - 1, u + 1); ++cu) {
       const int cell = grid.index(cu, cv);
       if (!grid.valid(cell) || region[cell] == kNone) continue;
-      const float d2 = (grid.xyz[cell] - point).squaredNorm();
-      const float gate = grid.gate_m[cell];
-      if (d2 < best_distance2 && d2 < gate * gate) {
-        best_distance2 = d2;
-        best = region[cell];
-      }
+      out[count++] = {grid.xyz[cell], grid.gate_m[cell] * grid.gate_m[cell], region[cell]};
+    }
+  }
+  return count;
+}
+
+/// The region of the nearest candidate within its distance gate (the first of equals), or kNone.
+int32_t NearestRegion(const RegionCandidate* candidates, int count, const Eigen::Vector3f& point) {
+  int32_t best = kNone;
+  float best_distance2 = std::numeric_limits<float>::max();
+  for (int i = 0; i < count; ++i) {
+    const float d2 = (candidates[i].point - point).squaredNorm();
+    if (d2 < best_distance2 && d2 < candidates[i].gate2) {
+      best_distance2 = d2;
+      best = candidates[i].region;
     }
   }
   return best;
 }
 
 /// Every valid pixel takes the region of the nearest of its own and the adjacent cells' points,
-/// when within the distance gate. Rows are split over threads.
+/// when within the distance gate. The pixels of a cell share its candidates; rows of cells are
+/// split over threads.
 void AssignPixels(const Cloud& cloud, const CellGrid& grid, const std::vector<int32_t>& region,
                   int threads, Segmentation& out) {
   out.point_segment.assign(cloud.size(), kNone);
-  sdk::ForEachRowBlock(static_cast<int>(cloud.height), threads, [&](int first_row, int end_row) {
-    for (uint32_t y = first_row; y < static_cast<uint32_t>(end_row); ++y) {
-      for (uint32_t x = 0; x < cloud.width; ++x) {
-        const uint32_t p = y * cloud.width + x;
-        if (!IsFinitePoint(cloud.points[p])) continue;
-        out.point_segment[p] =
-            NearestRegion(grid, region, cloud.points[p], static_cast<int>(x) / grid.step,
-                          static_cast<int>(y) / grid.step);
+  sdk::ForEachRowBlock(grid.height, threads, [&](int first_row, int end_row) {
+    RegionCandidate candidates[9];
+    for (int v = first_row; v < end_row; ++v) {
+      for (int u = 0; u < grid.width; ++u) {
+        const int count = GatherCandidates(grid, region, u, v, candidates);
+        if (count == 0) continue;
+        for (int dv = 0; dv < grid.step; ++dv) {
+          const uint32_t y = static_cast<uint32_t>(v * grid.step + dv);
+          if (y >= cloud.height) break;
+          for (int du = 0; du < grid.step; ++du) {
+            const uint32_t x = static_cast<uint32_t>(u * grid.step + du);
+            if (x >= cloud.width) break;
+            const uint32_t p = y * cloud.width + x;
+            if (!IsFinitePoint(cloud.points[p])) continue;
+            out.point_segment[p] = NearestRegion(candidates, count, cloud.points[p]);
+          }
+        }
       }
     }
   });
