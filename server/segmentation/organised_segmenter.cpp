@@ -72,58 +72,88 @@ CellGrid BuildCells(const Cloud& cloud, const SegmentationConfig& config) {
 /// Window half-size in cells: wider at depth, where quantisation noise dominates.
 int NormalWindowRadius(float depth_m) { return 2 + (depth_m > 2.0f) + (depth_m > 3.0f); }
 
-/// Sums of the offsets of a window's points from its centre and of their pairwise products
-/// (the upper triangle: the lower one is the same products).
-struct OffsetMoments {
-  float x = 0, y = 0, z = 0, xx = 0, xy = 0, xz = 0, yy = 0, yz = 0, zz = 0;
-  int count = 0;
+constexpr int kMaxWindowRadius = 4;  ///< NormalWindowRadius's largest
+constexpr int kLanes = 8;            ///< neighbouring centres whose windows are summed together
 
-  /// Adds the offset when take is set, without a branch: adding w * d with w = 0 leaves every
-  /// sum as it was (the offsets are finite), with w = 1 it is the plain sum, bit for bit.
-  void AddIf(bool take, float dx, float dy, float dz) {
-    const float w = take ? 1.f : 0.f;
-    const float wx = w * dx, wy = w * dy, wz = w * dz;
-    x += wx, y += wy, z += wz;
-    xx += wx * dx, xy += wx * dy, xz += wx * dz;
-    yy += wy * dy, yz += wy * dz, zz += wz * dz;
-    count += take;
+/// The cells' coordinates and validity (1 or 0) as planes with kMaxWindowRadius invalid cells
+/// around them (and kLanes more on the right), so that windows near the border need no checks.
+struct PaddedPlanes {
+  int stride = 0;
+  std::vector<float> x, y, z, valid;
+
+  explicit PaddedPlanes(const CellGrid& grid)
+      : stride(grid.width + 2 * kMaxWindowRadius + kLanes) {
+    const size_t size = static_cast<size_t>(stride) * (grid.height + 2 * kMaxWindowRadius);
+    x.assign(size, 0.f), y.assign(size, 0.f), z.assign(size, 0.f), valid.assign(size, 0.f);
+    for (int v = 0; v < grid.height; ++v) {
+      for (int u = 0; u < grid.width; ++u) {
+        const int cell = grid.index(u, v);
+        const size_t i = index(u, v);
+        x[i] = grid.xyz[cell].x(), y[i] = grid.xyz[cell].y(), z[i] = grid.xyz[cell].z();
+        valid[i] = grid.valid(cell) ? 1.f : 0.f;
+      }
+    }
   }
-  Eigen::Matrix3f Outer() const {
-    Eigen::Matrix3f outer;
-    outer << xx, xy, xz, xy, yy, yz, xz, yz, zz;
-    return outer;
+  /// The plane index of cell (u, v); u and v may reach kMaxWindowRadius outside the grid.
+  size_t index(int u, int v) const {
+    return static_cast<size_t>(v + kMaxWindowRadius) * stride + (u + kMaxWindowRadius);
   }
 };
 
-/// The moments of the window's valid points within gate_m of the centre cell.
-OffsetMoments WindowMoments(const CellGrid& grid, int u, int v, int radius, float gate_m) {
-  const Eigen::Vector3f& centre = grid.xyz[grid.index(u, v)];
-  const float gate2 = gate_m * gate_m;
-  const int x0 = std::max(0, u - radius), x1 = std::min(grid.width - 1, u + radius);
-  OffsetMoments moments;
-  for (int y = std::max(0, v - radius); y <= std::min(grid.height - 1, v + radius); ++y) {
-    for (int cell = grid.index(x0, y); cell <= grid.index(x1, y); ++cell) {
-      // Invalid cells hold (0, 0, 0): finite, and gated out by the validity test.
-      const float dx = grid.xyz[cell].x() - centre.x(), dy = grid.xyz[cell].y() - centre.y(),
-                  dz = grid.xyz[cell].z() - centre.z();
-      moments.AddIf(grid.valid(cell) && dx * dx + dy * dy + dz * dz <= gate2, dx, dy, dz);
+/// Per lane, sums of the offsets of a window's points from its centre and of their pairwise
+/// products (the upper triangle), and how many points were summed.
+struct LaneMoments {
+  float x[kLanes] = {}, y[kLanes] = {}, z[kLanes] = {};
+  float xx[kLanes] = {}, xy[kLanes] = {}, xz[kLanes] = {};
+  float yy[kLanes] = {}, yz[kLanes] = {}, zz[kLanes] = {};
+  float count[kLanes] = {};
+};
+
+/// The window centres of lanes u0 .. u0 + kLanes - 1 of a row; radius -1 where there is none.
+struct LaneCentres {
+  float x[kLanes], y[kLanes], z[kLanes], gate2[kLanes];
+  int radius[kLanes];
+};
+
+/// Sums every lane's window: the valid cells within its radius and within its gate of its
+/// centre. A lane adds its cells in the order its window alone would (rows down, cells right)
+/// and exact zeros (weight 0 times a finite offset) for the others, so its sums are the same
+/// bits as one window's; the lanes run side by side in vector registers.
+void SumWindows(const PaddedPlanes& planes, int u0, int v, const LaneCentres& c,
+                LaneMoments& m) {
+  const int radius = *std::max_element(c.radius, c.radius + kLanes);
+  for (int dy = -radius; dy <= radius; ++dy) {
+    const size_t row = planes.index(u0, v + dy);
+    for (int dx = -radius; dx <= radius; ++dx) {
+      const auto at = static_cast<size_t>(static_cast<ptrdiff_t>(row) + dx);
+      const float *px = &planes.x[at], *py = &planes.y[at], *pz = &planes.z[at];
+      const float* pvalid = &planes.valid[at];
+      const int reach = std::max(std::abs(dx), std::abs(dy));
+      for (int l = 0; l < kLanes; ++l) {
+        const float ox = px[l] - c.x[l], oy = py[l] - c.y[l], oz = pz[l] - c.z[l];
+        // Weights multiplied from 0/1 factors, not tested: no branch, so the loop vectorises.
+        const float inside = static_cast<float>(reach <= c.radius[l]);
+        const float gated = static_cast<float>(ox * ox + oy * oy + oz * oz <= c.gate2[l]);
+        const float w = inside * pvalid[l] * gated;
+        const float wx = w * ox, wy = w * oy, wz = w * oz;
+        m.x[l] += wx, m.y[l] += wy, m.z[l] += wz;
+        m.xx[l] += wx * ox, m.xy[l] += wx * oy, m.xz[l] += wx * oz;
+        m.yy[l] += wy * oy, m.yz[l] += wy * oz, m.zz[l] += wz * oz;
+        m.count[l] += w;  // exact: counts stay far below 2^24
+      }
     }
   }
-  return moments;
 }
 
-void ComputeNormal(CellGrid& grid, int u, int v) {
-  const int cell = grid.index(u, v);
-  const Eigen::Vector3f& centre = grid.xyz[cell];
-  const int radius = NormalWindowRadius(centre.z());
-  const OffsetMoments moments =
-      WindowMoments(grid, u, v, radius, grid.gate_m[cell] * static_cast<float>(radius));
-  const int count = moments.count;
+/// The normal and curvature of a cell from its window's moments (the PCA of the covariance).
+void StoreNormal(CellGrid& grid, int cell, const LaneMoments& m, int l) {
+  const int count = static_cast<int>(m.count[l]);
   if (count < 5) return;
-  const Eigen::Vector3f mean =
-      Eigen::Vector3f(moments.x, moments.y, moments.z) / static_cast<float>(count);
-  const Eigen::Matrix3f covariance =
-      moments.Outer() / static_cast<float>(count) - mean * mean.transpose();
+  const Eigen::Vector3f& centre = grid.xyz[cell];
+  const Eigen::Vector3f mean = Eigen::Vector3f(m.x[l], m.y[l], m.z[l]) / static_cast<float>(count);
+  Eigen::Matrix3f outer;
+  outer << m.xx[l], m.xy[l], m.xz[l], m.xy[l], m.yy[l], m.yz[l], m.xz[l], m.yz[l], m.zz[l];
+  const Eigen::Matrix3f covariance = outer / static_cast<float>(count) - mean * mean.transpose();
   Eigen::SelfAdjointEigenSolver<Eigen::Matrix3f> solver;
   solver.computeDirect(covariance);
   const Eigen::Vector3f eigenvalues = solver.eigenvalues().cwiseMax(0.f);
@@ -135,15 +165,37 @@ void ComputeNormal(CellGrid& grid, int u, int v) {
   grid.curvature[cell] = eigenvalues(0) / trace;
 }
 
+/// Normals of the valid cells u0 .. u0 + kLanes - 1 of row v.
+void ComputeNormalsOfLanes(CellGrid& grid, const PaddedPlanes& planes, int u0, int v) {
+  LaneCentres centres;
+  bool any = false;
+  for (int l = 0; l < kLanes; ++l) {
+    const int u = u0 + l;
+    const bool valid = u < grid.width && grid.valid(grid.index(u, v));
+    const Eigen::Vector3f centre = valid ? grid.xyz[grid.index(u, v)] : Eigen::Vector3f::Zero();
+    const int radius = valid ? NormalWindowRadius(centre.z()) : -1;
+    const float gate_m = valid ? grid.gate_m[grid.index(u, v)] * static_cast<float>(radius) : 0.f;
+    centres.x[l] = centre.x(), centres.y[l] = centre.y(), centres.z[l] = centre.z();
+    centres.radius[l] = radius;
+    centres.gate2[l] = gate_m * gate_m;
+    any = any || valid;
+  }
+  if (!any) return;
+  LaneMoments moments;
+  SumWindows(planes, u0, v, centres, moments);
+  for (int l = 0; l < kLanes; ++l) {
+    if (centres.radius[l] >= 0) StoreNormal(grid, grid.index(u0 + l, v), moments, l);
+  }
+}
+
 void ComputeNormals(CellGrid& grid, int threads) {
   const float nan = std::numeric_limits<float>::quiet_NaN();
   grid.normal.assign(grid.pixel.size(), Eigen::Vector3f::Constant(nan));
   grid.curvature.assign(grid.pixel.size(), 1.f);
+  const PaddedPlanes planes(grid);
   sdk::ForEachRowBlock(grid.height, threads, [&](int first_row, int end_row) {
     for (int v = first_row; v < end_row; ++v) {
-      for (int u = 0; u < grid.width; ++u) {
-        if (grid.valid(grid.index(u, v))) ComputeNormal(grid, u, v);
-      }
+      for (int u0 = 0; u0 < grid.width; u0 += kLanes) ComputeNormalsOfLanes(grid, planes, u0, v);
     }
   });
 }
