@@ -42,7 +42,9 @@ class VoxelIndex {
   /// Every key's run, in increasing key order: a scan over them reads memory in order.
   std::span<const Run> runs() const { return runs_; }
   /// The items of a run.
-  std::span<const Item> items(const Run& run) const { return {items_.data() + run.first, run.count}; }
+  std::span<const Item> items(const Run& run) const {
+    return {items_.data() + run.first, run.count};
+  }
 
   /// The items of a key, empty when it has none.
   std::span<const Item> Find(int64_t key) const {

@@ -57,11 +57,11 @@ void ApiServer::RegisterServiceRoutes() {
     if (Failed(res, CheckParams(req, {}))) return;
     nlohmann::json items = nlohmann::json::array();
     for (const PluginInfo& plugin : service_.Plugins()) items.push_back(PluginJson(plugin));
-    WriteJson(res, 200, nlohmann::json{{"plugins", items}, {"warnings", service_.Warnings()}}.dump());
+    WriteJson(res, 200,
+              nlohmann::json{{"plugins", items}, {"warnings", service_.Warnings()}}.dump());
   });
-  Route("GET", "/v1/openapi.json", "openapi", Role::kRead, [](const auto&, auto& res) {
-    WriteJson(res, 200, OpenApiDocument().dump());
-  });
+  Route("GET", "/v1/openapi.json", "openapi", Role::kRead,
+        [](const auto&, auto& res) { WriteJson(res, 200, OpenApiDocument().dump()); });
   Route("GET", "/healthz", "healthz", Role::kNone, [this](const auto&, auto& res) {
     const double uptime =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - started_).count();

@@ -122,9 +122,9 @@ Result<std::vector<uint8_t>> DecompressUnguarded(std::span<const uint8_t> in,
   }
   const auto produced = static_cast<size_t>(op - begin);
   if (produced != expected_size) {
-    return Status(ErrorCode::kInvalidArgument,
-                  "corrupt LZF stream: expands to " + std::to_string(produced) +
-                      " bytes, expected " + std::to_string(expected_size));
+    return Status(ErrorCode::kInvalidArgument, "corrupt LZF stream: expands to " +
+                                                   std::to_string(produced) + " bytes, expected " +
+                                                   std::to_string(expected_size));
   }
   out.resize(produced);
   return out;

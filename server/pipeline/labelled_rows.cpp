@@ -35,11 +35,12 @@ struct RowBuffer {
   LabelledRows rows;
 };
 
-Status AddView(const Scene& scene, int scene_index, int view_index, const FeatureExtractor& extractor,
-               const PipelineConfig& config, RowBuffer& buffer) {
+Status AddView(const Scene& scene, int scene_index, int view_index,
+               const FeatureExtractor& extractor, const PipelineConfig& config, RowBuffer& buffer) {
   const SceneView& view = scene.views[view_index];
   auto cloud = ReadCloudFile(scene.folder / view.file);
-  if (!cloud.ok()) return Status(cloud.status().code(), view.file + ": " + cloud.status().message());
+  if (!cloud.ok())
+    return Status(cloud.status().code(), view.file + ": " + cloud.status().message());
   if (!cloud->has_label()) {
     return Status(ErrorCode::kInvalidArgument, view.file + " has no label field");
   }
@@ -71,7 +72,8 @@ Result<LabelledRows> BuildLabelledRows(const std::vector<std::filesystem::path>&
     auto scene = LoadScene(scene_folders[i]);
     if (!scene.ok()) return scene.status();
     if (scene->objects.empty()) {
-      return Status(ErrorCode::kInvalidArgument, scene_folders[i].string() + " has no labelled objects");
+      return Status(ErrorCode::kInvalidArgument,
+                    scene_folders[i].string() + " has no labelled objects");
     }
     if (i == 0) {
       buffer.rows.profile = scene->profile;

@@ -23,10 +23,10 @@ struct RowOrigin {
 
 /// Feature rows with their ground truth, one per scored segment.
 struct LabelledRows {
-  Eigen::MatrixXf features;         ///< rows x feature columns
-  std::vector<LabelTruth> truth;    ///< one per row
-  std::vector<int> group;           ///< scene index per row (cross-validation groups)
-  std::vector<RowOrigin> origin;    ///< one per row
+  Eigen::MatrixXf features;       ///< rows x feature columns
+  std::vector<LabelTruth> truth;  ///< one per row
+  std::vector<int> group;         ///< scene index per row (cross-validation groups)
+  std::vector<RowOrigin> origin;  ///< one per row
   std::vector<std::string> scene_names;
   std::vector<std::string> feature_names;
   RobotProfile profile;  ///< the profile every scene's labels were computed with

@@ -82,7 +82,8 @@ Status AddPipelineFeatures(FeatureExtractor& extractor, const PipelineConfig& co
   std::vector<std::pair<std::string, std::string>> plugins = {
       {"features_paper", config.paper_features_json}};
   if (config.use_color_features) plugins.emplace_back("features_color", config.color_features_json);
-  plugins.emplace_back("features_context", WithThreads(config.context_features_json, config.threads));
+  plugins.emplace_back("features_context",
+                       WithThreads(config.context_features_json, config.threads));
   extractor.set_threads(config.threads);
   for (const auto& [name, plugin_config] : plugins) {
     const affmap_plugin_descriptor* descriptor = lookup(name);
@@ -130,8 +131,7 @@ Result<SegmentedView> SegmentView(const Cloud& cloud_sensor, const Pose& T_base_
     view.segmentation = std::move(segmentation).value();
   }
   StageTimer timer(timings, "to_base");
-  TransformToBase(cloud_sensor, view.segmentation, T_base_sensor, config.threads,
-                  view);
+  TransformToBase(cloud_sensor, view.segmentation, T_base_sensor, config.threads, view);
   FlattenSegments(view);
   view.robot_profile_json = RobotProfileToJson(profile).dump();
   return view;

@@ -3,9 +3,8 @@
 // Nothing here knows about HTTP, SQLite or files.
 #pragma once
 
-#include <functional>
-
 #include <Eigen/Core>
+#include <functional>
 #include <map>
 #include <nlohmann/json_fwd.hpp>
 #include <string>

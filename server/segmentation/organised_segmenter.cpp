@@ -81,8 +81,7 @@ struct PaddedPlanes {
   int stride = 0;
   std::vector<float> x, y, z, valid;
 
-  explicit PaddedPlanes(const CellGrid& grid)
-      : stride(grid.width + 2 * kMaxWindowRadius + kLanes) {
+  explicit PaddedPlanes(const CellGrid& grid) : stride(grid.width + 2 * kMaxWindowRadius + kLanes) {
     const size_t size = static_cast<size_t>(stride) * (grid.height + 2 * kMaxWindowRadius);
     x.assign(size, 0.f), y.assign(size, 0.f), z.assign(size, 0.f), valid.assign(size, 0.f);
     for (int v = 0; v < grid.height; ++v) {
@@ -119,8 +118,7 @@ struct LaneCentres {
 /// centre. A lane adds its cells in the order its window alone would (rows down, cells right)
 /// and exact zeros (weight 0 times a finite offset) for the others, so its sums are the same
 /// bits as one window's; the lanes run side by side in vector registers.
-void SumWindows(const PaddedPlanes& planes, int u0, int v, const LaneCentres& c,
-                LaneMoments& m) {
+void SumWindows(const PaddedPlanes& planes, int u0, int v, const LaneCentres& c, LaneMoments& m) {
   const int radius = *std::max_element(c.radius, c.radius + kLanes);
   for (int dy = -radius; dy <= radius; ++dy) {
     const size_t row = planes.index(u0, v + dy);

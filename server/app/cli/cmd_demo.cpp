@@ -27,7 +27,8 @@ void PrintCandidates(const ScenePrediction& prediction, int affordance, size_t l
   if (!ranked.ok()) return;
   std::printf("\n%s candidates (objects merged over %zu views):\n",
               std::string(kLabelNames[affordance]).c_str(), prediction.views.size());
-  std::printf("  %-8s %-11s %-8s %-7s %s\n", "object", "probability", "entropy", "score", "members");
+  std::printf("  %-8s %-11s %-8s %-7s %s\n", "object", "probability", "entropy", "score",
+              "members");
   for (const Candidate& c : *ranked) {
     size_t members = 0;
     for (const auto& o : prediction.objects) members += o.id == c.id ? o.members.size() : 0;

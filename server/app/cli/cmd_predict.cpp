@@ -15,7 +15,8 @@ Result<ModelFile> LoadModelOrDefault(const std::optional<std::string>& path) {
 }
 
 int RunPredict(const Args& args) {
-  const char* usage = "affmap predict --scene DIR [--model MODEL] --out FILE [--entropy paper|bernoulli]";
+  const char* usage =
+      "affmap predict --scene DIR [--model MODEL] --out FILE [--entropy paper|bernoulli]";
   auto parsed = ParsedArgs::Parse(args, {"scene", "model", "out", "entropy"});
   if (!parsed.ok()) return UsageError("predict", parsed.status().message(), usage);
   const auto scene_dir = parsed->value("scene");

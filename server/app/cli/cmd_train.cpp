@@ -85,7 +85,8 @@ int RunTrain(const Args& args) {
   const auto scenes = parsed->values("scenes");
   const auto out = parsed->value("out");
   auto folds = parsed->integer("folds", 4);
-  if (scenes.empty() || !out) return UsageError("train", "--scenes and --out are required", Usage());
+  if (scenes.empty() || !out)
+    return UsageError("train", "--scenes and --out are required", Usage());
   if (!folds.ok()) return UsageError("train", folds.status().message(), Usage());
   auto options = TrainingOptions(*parsed);
   if (!options.ok()) return UsageError("train", options.status().message(), Usage());

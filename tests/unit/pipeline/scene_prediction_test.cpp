@@ -1,13 +1,14 @@
 // End to end on a generated scene: synth -> segment -> features -> default model -> merge, tree.
+#include "pipeline/scene_prediction.h"
+
 #include <gtest/gtest.h>
 
 #include <filesystem>
 #include <sstream>
 
+#include "generated_scene.h"
 #include "learning/metrics.h"
 #include "pipeline/labelled_rows.h"
-#include "pipeline/scene_prediction.h"
-#include "generated_scene.h"
 
 namespace affmap {
 namespace {

@@ -10,9 +10,9 @@
 #include <stdexcept>
 
 #include "cloud_io/cloud_decode.h"
+#include "generated_scene.h"
 #include "pipeline/view_pipeline.h"
 #include "sdk/parallel.h"
-#include "generated_scene.h"
 
 namespace affmap {
 namespace {
