@@ -72,9 +72,15 @@ class OccupancyGrid {
   std::span<const CellEntry> items(const VoxelIndex<CellEntry>::Run& run) const {
     return cells_.items(run);
   }
-  /// The indices into runs() of the occupied cells of c's column, by increasing z.
-  std::span<const uint32_t> Column(const Eigen::Vector3i& c) const {
-    return columns_.Find(ColumnKey(VoxelKey(c.x(), c.y(), c.z())));
+  /// The indices into runs() of the occupied cells of c's column from c's height up, by
+  /// increasing z.
+  std::span<const uint32_t> ColumnFrom(const Eigen::Vector3i& c) const {
+    const int64_t key = VoxelKey(c.x(), c.y(), c.z());
+    const std::span<const uint32_t> column = columns_.Find(ColumnKey(key));
+    const auto runs = cells_.runs();
+    const auto first = std::lower_bound(column.begin(), column.end(), key,
+                                        [&](uint32_t r, int64_t k) { return runs[r].key < k; });
+    return column.subspan(static_cast<size_t>(first - column.begin()));
   }
 
  private:
@@ -431,7 +437,7 @@ class HypothesisBuilder {
   int BlockingCellsAbove(int o, const Eigen::Vector3i& cell, int first_dz, int last_dz) const {
     int count = 0;
     const auto runs = grid_.runs();
-    for (uint32_t r : grid_.Column(cell)) {
+    for (uint32_t r : grid_.ColumnFrom(cell + Eigen::Vector3i(0, 0, first_dz))) {
       const Eigen::Vector3i occupied = VoxelOfKey(runs[r].key);
       const int dz = occupied.z() - cell.z();
       if (dz > last_dz) break;
@@ -443,14 +449,15 @@ class HypothesisBuilder {
     return count;
   }
 
-  /// True when the cell `above` holds another object (not a supporter, its load or a wall)
-  /// whose points lie over object o's points in `cell`, within half a voxel horizontally. The
-  /// voxel grid alone would put a table edge 1 cm beside a chair's back over the chair.
-  bool BlocksOverhead(int o, std::span<const CellEntry> cell_entries,
-                      const Eigen::Vector3i& above) const {
+  /// True when the cell `above` (its entries above_entries) holds another object (not a
+  /// supporter, its load or a wall) whose points lie over object o's points among cell_entries,
+  /// within half a voxel horizontally. The voxel grid alone would put a table edge 1 cm beside a
+  /// chair's back over the chair.
+  bool BlocksOverhead(int o, std::span<const CellEntry> cell_entries, const Eigen::Vector3i& above,
+                      std::span<const CellEntry> above_entries) const {
     if (InIgnoredBand(above)) return false;
     const float radius_m = 0.5f * config_.voxel_m;
-    for (const CellEntry& blocker : grid_.At(above)) {
+    for (const CellEntry& blocker : above_entries) {
       if (!MayBlock(o, blocker.segment, false)) continue;
       for (const CellEntry& own : cell_entries) {
         if (out_.segment_object[own.segment] != o) continue;
@@ -520,10 +527,19 @@ class HypothesisBuilder {
     const int steps =
         std::max(1, static_cast<int>(std::lround(limits_.lift_clearance_m / config_.voxel_m)));
     int hits = 0;
+    const auto runs = grid_.runs();
     for (const Eigen::Vector3i& cell : object_cells_[o]) {
-      const std::span<const CellEntry> cell_entries = grid_.At(cell);
-      for (int k = 1; k <= steps; ++k) {
-        hits += BlocksOverhead(o, cell_entries, cell + Eigen::Vector3i(0, 0, k));
+      // The column from the cell up: the cell itself first, then the occupied cells above it.
+      std::span<const CellEntry> cell_entries;
+      for (uint32_t r : grid_.ColumnFrom(cell)) {
+        const Eigen::Vector3i occupied = VoxelOfKey(runs[r].key);
+        const int dz = occupied.z() - cell.z();
+        if (dz > steps) break;
+        if (dz == 0) {
+          cell_entries = grid_.items(runs[r]);
+        } else {
+          hits += BlocksOverhead(o, cell_entries, occupied, grid_.items(runs[r]));
+        }
       }
     }
     object.lift_hits = hits + static_cast<int>(load_[o].size());
