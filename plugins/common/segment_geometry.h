@@ -56,6 +56,11 @@ inline Eigen::Vector3i VoxelOfKey(int64_t key) {
 inline int64_t VoxelKeyOffset(int dx, int dy, int dz) {
   return int64_t{dx} * (int64_t{1} << 42) + int64_t{dy} * (int64_t{1} << 21) + dz;
 }
+/// key + offset in modular arithmetic: a key at the edge of its 21 bits (cells some 20 km out)
+/// must not overflow; such a shifted key matches no real neighbour, as the masked axes alias.
+inline int64_t ShiftedVoxelKey(int64_t key, int64_t offset) {
+  return static_cast<int64_t>(static_cast<uint64_t>(key) + static_cast<uint64_t>(offset));
+}
 /// The voxel of a point at a resolution.
 Eigen::Vector3i VoxelOf(const Eigen::Vector3f& p, float resolution_m);
 

@@ -122,7 +122,7 @@ void LowerBoundsOfShifted(std::span<const int64_t> keys, int64_t offset,
   size_t i = 0, j = 0;
   while (i < n && j < n) {
     lower[i] = static_cast<uint32_t>(j);
-    const bool found = keys[i] + offset <= keys[j];
+    const bool found = ShiftedVoxelKey(keys[i], offset) <= keys[j];
     i += found;
     j += !found;
   }
@@ -142,7 +142,7 @@ std::vector<std::pair<uint32_t, uint32_t>> AdjacentPairs(const OccupancyGrid& gr
   std::vector<std::pair<uint32_t, uint32_t>> pairs;
   for (size_t r = 0; r < n; ++r) {
     AppendSegmentPairs(grid.items(runs[r]), grid.items(runs[r]), true, pairs);
-    if (r + 1 < n && keys[r + 1] == keys[r] + VoxelKeyOffset(0, 0, 1)) {
+    if (r + 1 < n && keys[r + 1] == ShiftedVoxelKey(keys[r], VoxelKeyOffset(0, 0, 1))) {
       AppendSegmentPairs(grid.items(runs[r]), grid.items(runs[r + 1]), false, pairs);
     }
   }
@@ -152,7 +152,7 @@ std::vector<std::pair<uint32_t, uint32_t>> AdjacentPairs(const OccupancyGrid& gr
     LowerBoundsOfShifted(keys, centre - 1, lower);
     for (size_t r = 0; r < n; ++r) {
       for (size_t k = lower[r]; k < std::min<size_t>(n, lower[r] + 3); ++k) {
-        if (keys[k] > keys[r] + centre + 1) break;
+        if (keys[k] > ShiftedVoxelKey(keys[r], centre + 1)) break;
         AppendSegmentPairs(grid.items(runs[r]), grid.items(runs[k]), false, pairs);
       }
     }

@@ -71,11 +71,14 @@ Result<Eigen::MatrixXf> FeatureExtractor::Compute(const affmap_segmented_view& v
   std::vector<Status> statuses(plugins_.size());
   // The slowest plugin of the last view starts first, so that the others share the other thread
   // instead of waiting behind it. The columns keep the plugins' order.
+  // The times are copied first: other workers may update them while this one sorts, and a sort
+  // needs one consistent order.
+  std::vector<float> last_ms(plugins_.size());
+  for (size_t p = 0; p < plugins_.size(); ++p) last_ms[p] = plugins_[p]->last_compute_ms();
   std::vector<size_t> start_order(plugins_.size());
   std::iota(start_order.begin(), start_order.end(), 0);
-  std::stable_sort(start_order.begin(), start_order.end(), [&](size_t a, size_t b) {
-    return plugins_[a]->last_compute_ms() > plugins_[b]->last_compute_ms();
-  });
+  std::stable_sort(start_order.begin(), start_order.end(),
+                   [&](size_t a, size_t b) { return last_ms[a] > last_ms[b]; });
   sdk::ForEachIndex(plugins_.size(), threads_, [&](size_t i) {
     const size_t p = start_order[i];
     blocks[p].assign(view.num_segments * plugins_[p]->feature_names().size(), 0.f);
