@@ -55,6 +55,19 @@ Status RunFold(const Eigen::MatrixXf& features, const std::vector<LabelTruth>& t
   return Status::Ok();
 }
 
+/// The truth and out-of-fold output of the rows that were tested.
+Result<Table2> ScoreTestedRows(const std::vector<LabelTruth>& targets,
+                               const CrossValidationResult& result) {
+  std::vector<LabelTruth> truth;
+  std::vector<LabelProbabilities> predicted;
+  for (size_t row = 0; row < targets.size(); ++row) {
+    if (result.fold_of_row[row] == kTrainOnlyFold) continue;
+    truth.push_back(targets[row]);
+    predicted.push_back(result.out_of_fold[row]);
+  }
+  return ComputeTable2(truth, predicted);
+}
+
 }  // namespace
 
 Result<CrossValidationResult> CrossValidate(const Eigen::MatrixXf& features,
@@ -73,7 +86,7 @@ Result<CrossValidationResult> CrossValidate(const Eigen::MatrixXf& features,
                             &result.out_of_fold);
     if (!status.ok()) return status;
   }
-  Result<Table2> table = ComputeTable2(targets, result.out_of_fold);
+  Result<Table2> table = ScoreTestedRows(targets, result);
   if (!table.ok()) return table.status();
   result.table = *table;
   return result;

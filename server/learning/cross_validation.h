@@ -13,21 +13,28 @@
 
 namespace affmap {
 
+/// The fold of rows that every fold trains on and none tests (rows of a negative group).
+inline constexpr int kTrainOnlyFold = -1;
+
 /// The fold (0 .. num_folds-1) of every row. Groups are whole: sorted by row count descending
 /// (ties: smaller group id first), each goes to the fold with the fewest rows so far (ties:
-/// lower fold index). Deterministic. Errors when num_folds < 2 or there are fewer groups.
+/// lower fold index). Rows of a negative group get kTrainOnlyFold: they are in every fold's
+/// training set and in no test set. Deterministic. Errors when num_folds < 2 or there are fewer
+/// (non-negative) groups.
 Result<std::vector<int>> AssignFoldsByGroup(const std::vector<int>& group_of_row, int num_folds);
 
 /// What cross-validation returns.
 struct CrossValidationResult {
   std::vector<LabelProbabilities> out_of_fold;  ///< per row, from the model that did not see it
+                                                ///< (zeros for train-only rows)
   std::vector<int> fold_of_row;                 ///< AssignFoldsByGroup's output
-  Table2 table;                                 ///< Table II over all rows' out-of-fold output
+  Table2 table;  ///< Table II over the out-of-fold output of every row but the train-only ones
 };
 
 /// Trains one fresh classifier instance per fold (descriptor, options as its training options)
-/// on the other folds and predicts the held-out fold. features is rows x cols; targets and
-/// group_of_row (e.g. scene index) have one entry per row.
+/// on the other folds and the train-only rows, and predicts the held-out fold. features is rows x
+/// cols; targets and group_of_row (e.g. scene index, negative for train-only rows) have one entry
+/// per row.
 Result<CrossValidationResult> CrossValidate(
     const Eigen::MatrixXf& features, const std::vector<LabelTruth>& targets,
     const std::vector<int>& group_of_row, int num_folds, const affmap_plugin_descriptor* classifier,

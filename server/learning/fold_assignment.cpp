@@ -15,7 +15,9 @@ struct GroupSize {
 /// Groups ordered by row count descending, then by group id ascending.
 std::vector<GroupSize> GroupsLargestFirst(const std::vector<int>& group_of_row) {
   std::map<int, size_t> rows_per_group;
-  for (int group : group_of_row) ++rows_per_group[group];
+  for (int group : group_of_row) {
+    if (group >= 0) ++rows_per_group[group];
+  }
   std::vector<GroupSize> groups;
   for (const auto& [group, rows] : rows_per_group) groups.push_back({group, rows});
   std::stable_sort(groups.begin(), groups.end(),
@@ -32,7 +34,8 @@ Result<std::vector<int>> AssignFoldsByGroup(const std::vector<int>& group_of_row
   const std::vector<GroupSize> groups = GroupsLargestFirst(group_of_row);
   if (groups.size() < static_cast<size_t>(num_folds)) {
     return Status(ErrorCode::kInvalidValue,
-                  std::to_string(num_folds) + " folds need at least as many groups (scenes), got " +
+                  std::to_string(num_folds) +
+                      " folds need at least as many scored groups (scenes), got " +
                       std::to_string(groups.size()));
   }
   std::vector<size_t> rows_per_fold(num_folds, 0);
@@ -44,7 +47,9 @@ Result<std::vector<int>> AssignFoldsByGroup(const std::vector<int>& group_of_row
   }
   std::vector<int> fold_of_row;
   fold_of_row.reserve(group_of_row.size());
-  for (int group : group_of_row) fold_of_row.push_back(fold_of_group.at(group));
+  for (int group : group_of_row) {
+    fold_of_row.push_back(group < 0 ? kTrainOnlyFold : fold_of_group.at(group));
+  }
   return fold_of_row;
 }
 

@@ -101,4 +101,30 @@ Result<LabelledRows> BuildLabelledRows(const std::vector<std::filesystem::path>&
   return std::move(buffer.rows);
 }
 
+Status AppendLabelledRows(LabelledRows& into, LabelledRows more, bool train_only) {
+  if (more.feature_names != into.feature_names) {
+    return Status(ErrorCode::kInvalidArgument, "rows to append have other feature columns");
+  }
+  if (!into.scene_names.empty() &&
+      RobotProfileToJson(more.profile) != RobotProfileToJson(into.profile)) {
+    return Status(ErrorCode::kInvalidArgument,
+                  "scenes labelled for different robot profiles: one model serves one profile");
+  }
+  if (into.scene_names.empty()) into.profile = more.profile;
+  const int scene_offset = static_cast<int>(into.scene_names.size());
+  const Eigen::Index old_rows = into.features.rows();
+  into.features.conservativeResize(old_rows + more.features.rows(),
+                                   static_cast<Eigen::Index>(into.feature_names.size()));
+  into.features.bottomRows(more.features.rows()) = more.features;
+  for (size_t r = 0; r < more.truth.size(); ++r) {
+    into.truth.push_back(more.truth[r]);
+    into.group.push_back(train_only ? -1 : more.group[r] + scene_offset);
+    RowOrigin origin = more.origin[r];
+    origin.scene += scene_offset;
+    into.origin.push_back(origin);
+  }
+  for (auto& name : more.scene_names) into.scene_names.push_back(std::move(name));
+  return Status::Ok();
+}
+
 }  // namespace affmap

@@ -25,7 +25,7 @@ struct RowOrigin {
 struct LabelledRows {
   Eigen::MatrixXf features;       ///< rows x feature columns
   std::vector<LabelTruth> truth;  ///< one per row
-  std::vector<int> group;         ///< scene index per row (cross-validation groups)
+  std::vector<int> group;         ///< scene index per row (cross-validation groups), -1: train only
   std::vector<RowOrigin> origin;  ///< one per row
   std::vector<std::string> scene_names;
   std::vector<std::string> feature_names;
@@ -42,5 +42,10 @@ std::vector<uint32_t> MajorityObjectPerSegment(const Segmentation& segmentation,
 Result<LabelledRows> BuildLabelledRows(const std::vector<std::filesystem::path>& scene_folders,
                                        const FeatureExtractor& extractor,
                                        const PipelineConfig& config, std::ostream& progress);
+
+/// Appends the rows of `more` to `into` (scene indices shifted past into's). Train-only rows
+/// (train_only) get group -1: cross-validation trains every fold on them and scores none. An
+/// error when the feature names or the robot profiles differ.
+Status AppendLabelledRows(LabelledRows& into, LabelledRows more, bool train_only);
 
 }  // namespace affmap

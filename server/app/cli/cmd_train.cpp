@@ -1,5 +1,5 @@
-// `affmap train --scenes DIR... --out MODEL [--folds K] [--classifier NAME] [--l2 L]
-// [--options JSON]`: Table II from k-fold cross-validation grouped by scene, then a model
+// `affmap train --scenes DIR... --out MODEL [--folds K] [--also-train DIR...] [--classifier NAME]
+// [--l2 L] [--options JSON]`: Table II from k-fold cross-validation grouped by scene, then a model
 // trained on every scene.
 #include <charconv>
 #include <cstdio>
@@ -15,9 +15,12 @@ namespace affmap::cli {
 namespace {
 
 std::string Usage() {
-  return "affmap train --scenes DIR... --out MODEL [--folds K] [--classifier " +
+  return "affmap train --scenes DIR... --out MODEL [--folds K] [--also-train DIR...] "
+         "[--classifier " +
          BuiltinClassifierNames("|") +
          "] [--l2 LAMBDA] [--options JSON] [--rows-csv FILE] [--config FILE]\n"
+         "  --also-train: scenes every fold trains on and none is scored on (generated scenes, "
+         "say); the model trains on them too\n"
          "  --l2: the weights' L2 penalty (logistic regression) or the leaf values' (boosted "
          "trees)\n"
          "  --options: the classifier's own training options, a JSON object (--l2 on top)";
@@ -56,7 +59,7 @@ ModelFile DescribeModel(const LabelledRows& rows, const Classifier& classifier) 
   return model;
 }
 
-/// Writes one CSV line per row: origin, truth, out-of-fold probabilities, features.
+/// Writes one CSV line per scored row: origin, truth, out-of-fold probabilities, features.
 Status WriteRowsCsv(const std::string& path, const LabelledRows& rows,
                     const std::vector<LabelProbabilities>& out_of_fold) {
   std::ofstream out(path);
@@ -66,6 +69,7 @@ Status WriteRowsCsv(const std::string& path, const LabelledRows& rows,
   for (const auto& name : rows.feature_names) out << "," << name;
   out << "\n";
   for (size_t r = 0; r < rows.truth.size(); ++r) {
+    if (rows.group[r] < 0) continue;  // train only: no out-of-fold output
     const RowOrigin& o = rows.origin[r];
     out << rows.scene_names[o.scene] << "," << o.view << "," << o.segment << "," << o.object_id;
     for (bool t : rows.truth[r]) out << "," << (t ? 1 : 0);
@@ -79,8 +83,8 @@ Status WriteRowsCsv(const std::string& path, const LabelledRows& rows,
 }  // namespace
 
 int RunTrain(const Args& args) {
-  auto parsed = ParsedArgs::Parse(
-      args, {"scenes", "out", "folds", "classifier", "l2", "options", "rows-csv", "config"});
+  auto parsed = ParsedArgs::Parse(args, {"scenes", "out", "folds", "also-train", "classifier", "l2",
+                                         "options", "rows-csv", "config"});
   if (!parsed.ok()) return UsageError("train", parsed.status().message(), Usage());
   const auto scenes = parsed->values("scenes");
   const auto out = parsed->value("out");
@@ -104,6 +108,14 @@ int RunTrain(const Args& args) {
   if (!extractor.ok()) return Failure("train", extractor.status());
   auto rows = LoadLabelledRows(scenes, *extractor, config);
   if (!rows.ok()) return Failure("train", rows.status());
+  if (const auto also = parsed->values("also-train"); !also.empty()) {
+    auto extra = LoadLabelledRows(also, *extractor, config);
+    if (!extra.ok()) return Failure("train", extra.status());
+    if (Status added = AppendLabelledRows(*rows, std::move(*extra), /*train_only=*/true);
+        !added.ok()) {
+      return Failure("train", added);
+    }
+  }
   std::fprintf(stderr, "%zu segments from %zu scenes, %zu features\n", rows->truth.size(),
                rows->scene_names.size(), rows->feature_names.size());
 
@@ -113,7 +125,7 @@ int RunTrain(const Args& args) {
                             descriptor, *options);
     if (!cv.ok()) return Failure("train", cv.status());
     std::printf("Table II: %lld-fold cross-validation by scene, %zu segments\n%s\n", *folds,
-                rows->truth.size(), FormatTable2(cv->table).c_str());
+                cv->table.segments, FormatTable2(cv->table).c_str());
     metrics = {{"cross_validation", Table2ToJson(cv->table)}, {"folds", *folds}};
     if (auto csv = parsed->value("rows-csv")) {
       if (Status written = WriteRowsCsv(*csv, *rows, cv->out_of_fold); !written.ok()) {

@@ -60,6 +60,20 @@ TEST(FoldAssignmentTest, RefusesFewerGroupsThanFolds) {
   EXPECT_FALSE(AssignFoldsByGroup({0, 1}, 1).ok());
 }
 
+TEST(FoldAssignmentTest, NegativeGroupsAreTrainOnlyAndCountAsNoGroup) {
+  const std::vector<int> groups = RowsOfGroups({{-1, 6}, {0, 2}, {-2, 1}, {1, 3}});
+  auto folds = AssignFoldsByGroup(groups, 2);
+  ASSERT_TRUE(folds.ok()) << folds.status().ToString();
+  for (size_t row = 0; row < groups.size(); ++row) {
+    EXPECT_EQ((*folds)[row] == kTrainOnlyFold, groups[row] < 0) << row;
+  }
+  EXPECT_EQ(FoldOfEachGroup({0, 1}, {(*folds)[6], (*folds)[9]}),
+            (std::map<int, int>{{0, 1}, {1, 0}}));
+  auto three = AssignFoldsByGroup(groups, 3);
+  ASSERT_FALSE(three.ok());
+  EXPECT_NE(three.status().message().find("got 2"), std::string::npos);
+}
+
 TEST(CrossValidationTest, SeparableProblemScoresAboveNinetyPercent) {
   const testing::Dataset data = testing::MakeSeparableDataset(160, 11);
   std::vector<int> scenes;
@@ -74,6 +88,40 @@ TEST(CrossValidationTest, SeparableProblemScoresAboveNinetyPercent) {
   EXPECT_GT(result->table.average_positive.recall, 0.9);
   EXPECT_GT(result->table.average_weighted.precision, 0.9);
   EXPECT_GT(result->table.average_weighted.recall, 0.9);
+}
+
+/// 40 scored rows in 4 scenes, then 120 train-only rows (group -1) whose labels are flipped when
+/// flip_train_only is set.
+struct ScoredAndTrainOnly {
+  testing::Dataset data = testing::MakeSeparableDataset(160, 13);
+  std::vector<int> groups;
+  explicit ScoredAndTrainOnly(bool flip_train_only) {
+    for (int row = 0; row < 160; ++row) groups.push_back(row < 40 ? row / 10 : -1);
+    if (!flip_train_only) return;
+    for (int row = 40; row < 160; ++row) {
+      for (bool& label : data.targets[row]) label = !label;
+    }
+  }
+};
+
+TEST(CrossValidationTest, TrainOnlyRowsTrainEveryFoldAndAreNotScored) {
+  const ScoredAndTrainOnly plain(false), flipped(true);
+  auto result = CrossValidate(plain.data.features, plain.data.targets, plain.groups, 4,
+                              DefaultClassifierDescriptor());
+  ASSERT_TRUE(result.ok()) << result.status().ToString();
+  EXPECT_EQ(result->table.segments, 40u);
+  for (int row = 40; row < 160; ++row) {
+    EXPECT_EQ(result->fold_of_row[row], kTrainOnlyFold);
+    EXPECT_EQ(result->out_of_fold[row], LabelProbabilities{}) << row;
+  }
+  EXPECT_GT(result->table.average_positive.precision, 0.9);
+  // 120 train-only rows with every label flipped outweigh 30 scored training rows per fold: the
+  // held-out rows are then mostly wrong, which they can only be if those rows were trained on.
+  auto misled = CrossValidate(flipped.data.features, flipped.data.targets, flipped.groups, 4,
+                              DefaultClassifierDescriptor());
+  ASSERT_TRUE(misled.ok()) << misled.status().ToString();
+  EXPECT_EQ(misled->table.segments, 40u);
+  EXPECT_LT(misled->table.average_positive.precision, 0.5);
 }
 
 TEST(CrossValidationTest, ReportsBadInput) {

@@ -77,6 +77,41 @@ TEST(ScenePredictionTest, RowsOfScenesLabelledForDifferentProfilesAreRefused) {
   fs::remove_all(small.folder.parent_path());
 }
 
+TEST(ScenePredictionTest, AppendedTrainOnlyRowsKeepTheirOriginAndNeedTheSameProfile) {
+  RobotProfile small_robot;
+  small_robot.name = "small";
+  const Scene scored = GeneratedScene(4246, "affmap_append_test_a");
+  const Scene extra = GeneratedScene(4247, "affmap_append_test_b");
+  const Scene other_profile = GeneratedScene(4248, "affmap_append_test_c", small_robot);
+  auto extractor = BuiltinFeatureExtractor(PipelineConfig{});
+  ASSERT_TRUE(extractor.ok());
+  std::ostringstream progress;
+  auto rows = BuildLabelledRows({scored.folder}, *extractor, PipelineConfig{}, progress);
+  auto extra_rows = BuildLabelledRows({extra.folder}, *extractor, PipelineConfig{}, progress);
+  auto small_rows =
+      BuildLabelledRows({other_profile.folder}, *extractor, PipelineConfig{}, progress);
+  ASSERT_TRUE(rows.ok() && extra_rows.ok() && small_rows.ok());
+  const size_t scored_count = rows->truth.size(), extra_count = extra_rows->truth.size();
+  ASSERT_GT(scored_count, 0u);
+  ASSERT_GT(extra_count, 0u);
+  const Eigen::VectorXf last_extra_row = extra_rows->features.row(extra_count - 1).transpose();
+  ASSERT_TRUE(AppendLabelledRows(*rows, std::move(*extra_rows), /*train_only=*/true).ok());
+  ASSERT_EQ(rows->truth.size(), scored_count + extra_count);
+  ASSERT_EQ(static_cast<size_t>(rows->features.rows()), scored_count + extra_count);
+  EXPECT_EQ(rows->scene_names.size(), 2u);
+  EXPECT_EQ(rows->group[0], 0);
+  EXPECT_EQ(rows->group.back(), -1);
+  EXPECT_EQ(rows->origin.back().scene, 1);
+  EXPECT_EQ(Eigen::VectorXf(rows->features.bottomRows(1).transpose()), last_extra_row);
+  const Status refused = AppendLabelledRows(*rows, std::move(*small_rows), true);
+  ASSERT_FALSE(refused.ok());
+  EXPECT_NE(refused.message().find("robot profiles"), std::string::npos);
+  EXPECT_EQ(rows->truth.size(), scored_count + extra_count);  // nothing appended
+  for (const Scene* scene : {&scored, &extra, &other_profile}) {
+    fs::remove_all(scene->folder.parent_path());
+  }
+}
+
 TEST(ScenePredictionTest, ModelRefusesAnotherFeatureLayout) {
   auto model_file = EmbeddedDefaultModel();
   ASSERT_TRUE(model_file.ok());
