@@ -1,6 +1,7 @@
 #include "object_hypotheses.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <numeric>
@@ -56,12 +57,54 @@ std::vector<std::pair<int64_t, CellEntry>> KeyedEntries(const std::vector<Segmen
 /// The key of a cell's vertical column: its VoxelKey without the z bits.
 int64_t ColumnKey(int64_t voxel_key) { return voxel_key & ~((int64_t{1} << 21) - 1); }
 
-/// Which segments occupy each voxel, and where their points lie in it; and the occupied cells of
-/// each vertical column, bottom up.
+/// The occupied cells along the rows of one horizontal axis (0: x, 1: y): run indices ordered
+/// by the cell's other two coordinates, then along the axis, so that a cell's nearest occupied
+/// neighbours along the axis lie next to it in `order`.
+struct AxisRows {
+  std::vector<uint32_t> order;     ///< run indices, row by row, along the axis
+  std::vector<uint32_t> position;  ///< per run index, its place in order
+  std::vector<int64_t> row_key;    ///< per place in order, the row (the other two coordinates)
+};
+
+/// Builds the rows of `axis` over runs with the given keys.
+AxisRows BuildAxisRows(std::span<const int64_t> keys, int axis) {
+  std::vector<std::pair<int64_t, uint32_t>> keyed(keys.size());
+  for (size_t r = 0; r < keys.size(); ++r) {
+    const Eigen::Vector3i c = VoxelOfKey(keys[r]);
+    // The axis's coordinate in the key's low bits: rows are runs of equal high bits.
+    const int64_t key = axis == 0 ? VoxelKey(c.y(), c.z(), c.x()) : VoxelKey(c.x(), c.z(), c.y());
+    keyed[r] = {key, static_cast<uint32_t>(r)};
+  }
+  std::sort(keyed.begin(), keyed.end());
+  AxisRows rows;
+  rows.order.resize(keys.size());
+  rows.position.resize(keys.size());
+  rows.row_key.resize(keys.size());
+  for (size_t i = 0; i < keyed.size(); ++i) {
+    rows.order[i] = keyed[i].second;
+    rows.position[keyed[i].second] = static_cast<uint32_t>(i);
+    rows.row_key[i] = keyed[i].first >> 21;
+  }
+  return rows;
+}
+
+/// The run keys in run order.
+std::vector<int64_t> RunKeys(const VoxelIndex<CellEntry>& cells) {
+  std::vector<int64_t> keys;
+  keys.reserve(cells.runs().size());
+  for (const auto& run : cells.runs()) keys.push_back(run.key);
+  return keys;
+}
+
+/// Which segments occupy each voxel, and where their points lie in it; the occupied cells of
+/// each vertical column, bottom up; and those of each row along x and along y.
 class OccupancyGrid {
  public:
   explicit OccupancyGrid(const std::vector<SegmentVoxel>& voxels)
-      : cells_(KeyedEntries(voxels)), columns_(KeyedColumns(cells_)) {}
+      : cells_(KeyedEntries(voxels)), columns_(KeyedColumns(cells_)) {
+    const std::vector<int64_t> keys = RunKeys(cells_);
+    for (int axis = 0; axis < 2; ++axis) rows_[axis] = BuildAxisRows(keys, axis);
+  }
   /// The segments in a cell, in segment order (empty when none).
   std::span<const CellEntry> At(const Eigen::Vector3i& c) const {
     return cells_.Find(VoxelKey(c.x(), c.y(), c.z()));
@@ -82,6 +125,24 @@ class OccupancyGrid {
                                         [&](uint32_t r, int64_t k) { return runs[r].key < k; });
     return column.subspan(static_cast<size_t>(first - column.begin()));
   }
+  /// Calls visit(run index, steps) for each occupied cell of run r's row along `axis` (0: x,
+  /// 1: y) that lies 1 to max_steps cells from it in the direction `sign` (+1 or -1), nearest
+  /// first.
+  template <typename Visit>
+  void ForEachAlongRow(uint32_t r, int axis, int sign, int max_steps, Visit&& visit) const {
+    const AxisRows& rows = rows_[axis];
+    const auto runs = cells_.runs();
+    const int64_t row = rows.row_key[rows.position[r]];
+    const int from = VoxelOfKey(runs[r].key)[axis];
+    const auto last = static_cast<ptrdiff_t>(rows.order.size()) - 1;
+    for (ptrdiff_t i = static_cast<ptrdiff_t>(rows.position[r]) + sign; i >= 0 && i <= last;
+         i += sign) {
+      if (rows.row_key[i] != row) return;
+      const int steps = (VoxelOfKey(runs[rows.order[i]].key)[axis] - from) * sign;
+      if (steps > max_steps) return;
+      visit(rows.order[i], steps);
+    }
+  }
 
  private:
   static std::vector<std::pair<int64_t, uint32_t>> KeyedColumns(
@@ -96,6 +157,7 @@ class OccupancyGrid {
 
   VoxelIndex<CellEntry> cells_;
   VoxelIndex<uint32_t> columns_;
+  std::array<AxisRows, 2> rows_;
 };
 
 /// Appends (a, b), a < b, for the entries of two cells (or of one cell, when same) whose
@@ -391,7 +453,7 @@ class HypothesisBuilder {
         const int o = out_.segment_object[entry.segment];
         if (last_run[o] == r) continue;
         last_run[o] = r;
-        object_cells_[o].push_back(VoxelOfKey(runs[r].key));
+        object_cells_[o].push_back(static_cast<uint32_t>(r));
         // Cells at floor level are as often floor the grouping took in as the object's feet.
         if (entry.mean.z() >= config_.ignore_below_z_m) {
           footprint_points_[o].push_back(entry.mean.head<2>());
@@ -478,14 +540,14 @@ class HypothesisBuilder {
   }
 
   /// The free travel (metres) along u from object o's leading point front_m in a cell to the
-  /// nearest points in `moved` of an object that may block it (as in Blocks), from the voxel means;
-  /// INFINITY when nothing there blocks. Measured, not counted in cells, so that a chair 0.09 m
-  /// from a table and one 0.12 m away come out on the right sides of a 0.10 m clearance.
-  float GapAlong(int o, float front_m, const Eigen::Vector3i& moved,
+  /// nearest points among a moved cell's entries of an object that may block it (as in MayBlock),
+  /// from the voxel means; INFINITY when nothing there blocks. Measured, not counted in cells, so
+  /// that a chair 0.09 m from a table and one 0.12 m away come out on the right sides of a 0.10 m
+  /// clearance.
+  float GapAlong(int o, float front_m, std::span<const CellEntry> moved_entries,
                  const Eigen::Vector2f& u) const {
-    if (InIgnoredBand(moved)) return INFINITY;
     float gap_m = INFINITY;
-    for (const CellEntry& blocker : grid_.At(moved)) {
+    for (const CellEntry& blocker : moved_entries) {
       if (MayBlock(o, blocker.segment, true)) {
         gap_m = std::min(gap_m, blocker.mean.head<2>().dot(u) - front_m);
       }
@@ -498,22 +560,29 @@ class HypothesisBuilder {
         std::max(1, static_cast<int>(std::lround(limits_.block_clearance_m / config_.voxel_m)));
     const int above_steps = static_cast<int>(std::lround(config_.above_search_m / config_.voxel_m));
     const int top_cell = static_cast<int>(std::floor(object.z_max_m / config_.voxel_m));
+    const auto runs = grid_.runs();
     for (int d = 0; d < 4; ++d) {
       const Eigen::Vector2f u(kDirections[d][0], kDirections[d][1]);
       float first_hit_m = limits_.block_clearance_m + config_.voxel_m;
       int hits = 0, hits_above = 0;
-      for (const Eigen::Vector3i& cell : object_cells_[o]) {
-        if (InIgnoredBand(cell)) continue;
-        const float front_m = FrontAlong(o, grid_.At(cell), u);
-        for (int k = 1; k <= steps + 1; ++k) {
-          const Eigen::Vector3i moved =
-              cell + Eigen::Vector3i(k * kDirections[d][0], k * kDirections[d][1], 0);
-          const float gap_m = GapAlong(o, front_m, moved, u);
+      const int axis = kDirections[d][0] != 0 ? 0 : 1;
+      const int sign = kDirections[d][axis];
+      for (uint32_t r : object_cells_[o]) {
+        const Eigen::Vector3i cell = VoxelOfKey(runs[r].key);
+        if (InIgnoredBand(cell)) continue;  // and so is every cell of its row
+        const float front_m = FrontAlong(o, grid_.items(runs[r]), u);
+        // The occupied cells 1 .. steps + 1 along u: the cells between hold nothing to meet.
+        grid_.ForEachAlongRow(r, axis, sign, steps + 1, [&](uint32_t moved, int) {
+          const float gap_m = GapAlong(o, front_m, grid_.items(runs[moved]), u);
           if (gap_m <= limits_.block_clearance_m) {
             ++hits;
             first_hit_m = std::min(first_hit_m, std::max(gap_m, 0.f));
           }
-          if (k > steps || cell.z() < top_cell - 1) continue;
+        });
+        if (cell.z() < top_cell - 1) continue;
+        for (int k = 1; k <= steps; ++k) {
+          const Eigen::Vector3i moved =
+              cell + Eigen::Vector3i(k * kDirections[d][0], k * kDirections[d][1], 0);
           hits_above += BlockingCellsAbove(o, moved, 1, above_steps);
         }
       }
@@ -528,7 +597,8 @@ class HypothesisBuilder {
         std::max(1, static_cast<int>(std::lround(limits_.lift_clearance_m / config_.voxel_m)));
     int hits = 0;
     const auto runs = grid_.runs();
-    for (const Eigen::Vector3i& cell : object_cells_[o]) {
+    for (uint32_t cell_run : object_cells_[o]) {
+      const Eigen::Vector3i cell = VoxelOfKey(runs[cell_run].key);
       // The column from the cell up: the cell itself first, then the occupied cells above it.
       std::span<const CellEntry> cell_entries;
       for (uint32_t r : grid_.ColumnFrom(cell)) {
@@ -583,7 +653,7 @@ class HypothesisBuilder {
   OccupancyGrid grid_;
   ViewHypotheses out_;
   std::vector<std::set<int>> supporters_, load_;
-  std::vector<std::vector<Eigen::Vector3i>> object_cells_;
+  std::vector<std::vector<uint32_t>> object_cells_;  ///< run indices of each object's cells
   std::vector<std::vector<Eigen::Vector2f>> footprint_points_;
 };
 
