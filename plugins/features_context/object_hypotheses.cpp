@@ -66,34 +66,50 @@ struct AxisRows {
   std::vector<int64_t> row_key;    ///< per place in order, the row (the other two coordinates)
 };
 
-/// Builds the rows of `axis` over runs with the given keys.
-AxisRows BuildAxisRows(std::span<const int64_t> keys, int axis) {
-  std::vector<std::pair<int64_t, uint32_t>> keyed(keys.size());
-  for (size_t r = 0; r < keys.size(); ++r) {
-    const Eigen::Vector3i c = VoxelOfKey(keys[r]);
-    // The axis's coordinate in the key's low bits: rows are runs of equal high bits.
-    const int64_t key = axis == 0 ? VoxelKey(c.y(), c.z(), c.x()) : VoxelKey(c.x(), c.z(), c.y());
-    keyed[r] = {key, static_cast<uint32_t>(r)};
+/// A stable counting sort of `order` by one coordinate of each run's cell: runs keep their
+/// relative order within a value. The coordinates span a room, a few hundred cells.
+void StableSortByCoordinate(std::span<const Eigen::Vector3i> cells, int coordinate,
+                            std::vector<uint32_t>& order) {
+  int low = INT32_MAX, high = INT32_MIN;
+  for (const Eigen::Vector3i& c : cells) {
+    low = std::min(low, c[coordinate]);
+    high = std::max(high, c[coordinate]);
   }
-  std::sort(keyed.begin(), keyed.end());
+  std::vector<uint32_t> start(static_cast<size_t>(high - low) + 2, 0);
+  for (const Eigen::Vector3i& c : cells) ++start[c[coordinate] - low + 1];
+  std::partial_sum(start.begin(), start.end(), start.begin());
+  std::vector<uint32_t> sorted(order.size());
+  for (uint32_t r : order) sorted[start[cells[r][coordinate] - low]++] = r;
+  order.swap(sorted);
+}
+
+/// Builds the rows of `axis` over the cells of the runs, given in increasing key order (x, then
+/// y, then z). Two stable passes order them by (y, z, x) for rows along x, by (x, z, y) along y.
+AxisRows BuildAxisRows(std::span<const Eigen::Vector3i> cells, int axis) {
   AxisRows rows;
-  rows.order.resize(keys.size());
-  rows.position.resize(keys.size());
-  rows.row_key.resize(keys.size());
-  for (size_t i = 0; i < keyed.size(); ++i) {
-    rows.order[i] = keyed[i].second;
-    rows.position[keyed[i].second] = static_cast<uint32_t>(i);
-    rows.row_key[i] = keyed[i].first >> 21;
+  rows.order.resize(cells.size());
+  std::iota(rows.order.begin(), rows.order.end(), 0u);
+  if (!cells.empty()) {
+    StableSortByCoordinate(cells, 2, rows.order);
+    StableSortByCoordinate(cells, axis == 0 ? 1 : 0, rows.order);
+  }
+  rows.position.resize(cells.size());
+  rows.row_key.resize(cells.size());
+  const int other = axis == 0 ? 1 : 0;
+  for (size_t i = 0; i < rows.order.size(); ++i) {
+    const Eigen::Vector3i& c = cells[rows.order[i]];
+    rows.position[rows.order[i]] = static_cast<uint32_t>(i);
+    rows.row_key[i] = VoxelKey(c[other], c.z(), 0);
   }
   return rows;
 }
 
-/// The run keys in run order.
-std::vector<int64_t> RunKeys(const VoxelIndex<CellEntry>& cells) {
-  std::vector<int64_t> keys;
-  keys.reserve(cells.runs().size());
-  for (const auto& run : cells.runs()) keys.push_back(run.key);
-  return keys;
+/// The cells of the runs, in run order.
+std::vector<Eigen::Vector3i> RunCells(const VoxelIndex<CellEntry>& cells) {
+  std::vector<Eigen::Vector3i> cell_of_run;
+  cell_of_run.reserve(cells.runs().size());
+  for (const auto& run : cells.runs()) cell_of_run.push_back(VoxelOfKey(run.key));
+  return cell_of_run;
 }
 
 /// Which segments occupy each voxel, and where their points lie in it; the occupied cells of
@@ -102,8 +118,8 @@ class OccupancyGrid {
  public:
   explicit OccupancyGrid(const std::vector<SegmentVoxel>& voxels)
       : cells_(KeyedEntries(voxels)), columns_(KeyedColumns(cells_)) {
-    const std::vector<int64_t> keys = RunKeys(cells_);
-    for (int axis = 0; axis < 2; ++axis) rows_[axis] = BuildAxisRows(keys, axis);
+    const std::vector<Eigen::Vector3i> cells = RunCells(cells_);
+    for (int axis = 0; axis < 2; ++axis) rows_[axis] = BuildAxisRows(cells, axis);
   }
   /// The segments in a cell, in segment order (empty when none).
   std::span<const CellEntry> At(const Eigen::Vector3i& c) const {
