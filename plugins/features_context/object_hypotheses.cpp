@@ -176,17 +176,51 @@ class OccupancyGrid {
   std::array<AxisRows, 2> rows_;
 };
 
-/// Appends (a, b), a < b, for the entries of two cells (or of one cell, when same) whose
-/// segments differ.
-void AppendSegmentPairs(std::span<const CellEntry> cell, std::span<const CellEntry> other,
-                        bool same, std::vector<std::pair<uint32_t, uint32_t>>& pairs) {
+/// Distinct pairs (a, b), a < b, of segments. Tens of thousands of adjacent cell pairs repeat a
+/// few hundred segment pairs: up to kDenseLimit segments a bit per pair drops the repeats as they
+/// come; beyond, they are sorted out at the end.
+class SegmentPairSet {
+ public:
+  explicit SegmentPairSet(size_t num_segments)
+      : num_segments_(num_segments), dense_(num_segments <= kDenseLimit) {
+    if (dense_) seen_.assign((num_segments * num_segments + 63) / 64, 0);
+  }
+  /// Adds the pair of two different segments, in either order.
+  void Add(uint32_t a, uint32_t b) {
+    if (a > b) std::swap(a, b);
+    if (dense_) {
+      const size_t bit = size_t{a} * num_segments_ + b;
+      const uint64_t mask = uint64_t{1} << (bit & 63);
+      if (seen_[bit >> 6] & mask) return;
+      seen_[bit >> 6] |= mask;
+    }
+    pairs_.emplace_back(a, b);
+  }
+  /// The distinct pairs, sorted.
+  std::vector<std::pair<uint32_t, uint32_t>> TakeSorted() {
+    std::sort(pairs_.begin(), pairs_.end());
+    pairs_.erase(std::unique(pairs_.begin(), pairs_.end()), pairs_.end());
+    return std::move(pairs_);
+  }
+
+ private:
+  static constexpr size_t kDenseLimit = 4096;  ///< 2 MB of bits
+  size_t num_segments_;
+  bool dense_;
+  std::vector<uint64_t> seen_;
+  std::vector<std::pair<uint32_t, uint32_t>> pairs_;
+};
+
+/// Adds the pairs of segments of the entries of two cells (or of one cell, when same) that
+/// differ.
+void AddSegmentPairs(std::span<const CellEntry> cell, std::span<const CellEntry> other, bool same,
+                     SegmentPairSet& pairs) {
   if (!same && cell.size() == 1 && other.size() == 1 && cell[0].segment == other[0].segment) {
     return;  // the common case inside a segment
   }
   for (size_t i = 0; i < cell.size(); ++i) {
     for (size_t j = same ? i + 1 : 0; j < other.size(); ++j) {
-      const uint32_t a = cell[i].segment, b = other[j].segment;
-      if (a != b) pairs.emplace_back(std::min(a, b), std::max(a, b));
+      if (cell[i].segment != other[j].segment) pairs.Add(cell[i].segment, other[j].segment);
     }
   }
 }
@@ -206,22 +240,24 @@ void LowerBoundsOfShifted(std::span<const int64_t> keys, int64_t offset,
   }
 }
 
-/// Pairs (a, b), a < b, of segments with voxels in the same or adjacent cells, sorted. Half of
+/// Pairs (a, b), a < b, of the num_segments segments with voxels in the same or adjacent cells,
+/// sorted. Half of
 /// the 26 neighbours of a cell are met from the cell: the one above it, and the three cells at
 /// z - 1 .. z + 1 of the columns (x + 1, y), (x - 1, y + 1), (x, y + 1) and (x + 1, y + 1). A
 /// column's three are consecutive keys, found for every cell by one merge of the sorted keys with
 /// themselves shifted: memory read in order, where a hash lookup per neighbour waits on a miss.
-std::vector<std::pair<uint32_t, uint32_t>> AdjacentPairs(const OccupancyGrid& grid) {
+std::vector<std::pair<uint32_t, uint32_t>> AdjacentPairs(const OccupancyGrid& grid,
+                                                         size_t num_segments) {
   constexpr int kColumns[4][2] = {{1, 0}, {-1, 1}, {0, 1}, {1, 1}};
   const auto runs = grid.runs();
   const size_t n = runs.size();
   std::vector<int64_t> keys(n);
   for (size_t r = 0; r < n; ++r) keys[r] = runs[r].key;
-  std::vector<std::pair<uint32_t, uint32_t>> pairs;
+  SegmentPairSet pairs(num_segments);
   for (size_t r = 0; r < n; ++r) {
-    AppendSegmentPairs(grid.items(runs[r]), grid.items(runs[r]), true, pairs);
+    AddSegmentPairs(grid.items(runs[r]), grid.items(runs[r]), true, pairs);
     if (r + 1 < n && keys[r + 1] == ShiftedVoxelKey(keys[r], VoxelKeyOffset(0, 0, 1))) {
-      AppendSegmentPairs(grid.items(runs[r]), grid.items(runs[r + 1]), false, pairs);
+      AddSegmentPairs(grid.items(runs[r]), grid.items(runs[r + 1]), false, pairs);
     }
   }
   std::vector<uint32_t> lower;
@@ -231,13 +267,11 @@ std::vector<std::pair<uint32_t, uint32_t>> AdjacentPairs(const OccupancyGrid& gr
     for (size_t r = 0; r < n; ++r) {
       for (size_t k = lower[r]; k < std::min<size_t>(n, lower[r] + 3); ++k) {
         if (keys[k] > ShiftedVoxelKey(keys[r], centre + 1)) break;
-        AppendSegmentPairs(grid.items(runs[r]), grid.items(runs[k]), false, pairs);
+        AddSegmentPairs(grid.items(runs[r]), grid.items(runs[k]), false, pairs);
       }
     }
   }
-  std::sort(pairs.begin(), pairs.end());
-  pairs.erase(std::unique(pairs.begin(), pairs.end()), pairs.end());
-  return pairs;
+  return pairs.TakeSorted();
 }
 
 /// True when b stands entirely above a: b starts at a's top (within tolerance) and rises over
@@ -406,7 +440,7 @@ class HypothesisBuilder {
   void GroupSegments() {
     UnionFind components(stats_.size());
     std::vector<std::pair<uint32_t, uint32_t>> support;  // (lower, upper)
-    for (auto [a, b] : AdjacentPairs(grid_)) {
+    for (auto [a, b] : AdjacentPairs(grid_, stats_.size())) {
       if (!Movable(a) || !Movable(b)) continue;
       const float tolerance = config_.stack_tolerance_m;
       if (PassesThroughSurface(stats_[a], stats_[b], tolerance) ||
