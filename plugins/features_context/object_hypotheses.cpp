@@ -416,9 +416,17 @@ class HypothesisBuilder {
     for (size_t s = 0; s < stats_.size(); ++s) out_.roles[s] = RoleOf(stats_[s], config_);
     GroupSegments();
     CollectCells();
-    sdk::ForEachIndex(out_.objects.size(), config_.threads, [this](size_t o) {
-      MeasureFootprint(static_cast<int>(o));
-      if (!out_.objects[o].is_static) MeasureEvidence(static_cast<int>(o));
+    // Largest objects first, so that the threads finish together instead of one taking the
+    // floor or a table at the end while the others wait.
+    std::vector<int> by_size(out_.objects.size());
+    std::iota(by_size.begin(), by_size.end(), 0);
+    std::stable_sort(by_size.begin(), by_size.end(), [this](int a, int b) {
+      return out_.objects[a].num_cells > out_.objects[b].num_cells;
+    });
+    sdk::ForEachIndex(by_size.size(), config_.threads, [&](size_t i) {
+      const int o = by_size[i];
+      MeasureFootprint(o);
+      if (!out_.objects[o].is_static) MeasureEvidence(o);
     });
     return std::move(out_);
   }
