@@ -335,6 +335,27 @@ int GatherCandidates(const CellGrid& grid, const std::vector<int32_t>& region, i
   return count;
 }
 
+/// True when all candidates have the first one's region.
+bool OneRegion(const RegionCandidate* candidates, int count) {
+  for (int i = 1; i < count; ++i) {
+    if (candidates[i].region != candidates[0].region) return false;
+  }
+  return true;
+}
+
+/// The candidates' one region when the point lies within any candidate's distance gate, or kNone:
+/// what NearestRegion gives when every candidate has the same region, without looking further
+/// once one gate holds the point.
+int32_t RegionWithinAnyGate(const RegionCandidate* candidates, int count,
+                            const Eigen::Vector3f& point) {
+  for (int i = 0; i < count; ++i) {
+    if ((candidates[i].point - point).squaredNorm() < candidates[i].gate2) {
+      return candidates[0].region;
+    }
+  }
+  return kNone;
+}
+
 /// The region of the nearest candidate within its distance gate (the first of equals), or kNone.
 int32_t NearestRegion(const RegionCandidate* candidates, int count, const Eigen::Vector3f& point) {
   int32_t best = kNone;
@@ -361,6 +382,7 @@ void AssignPixels(const Cloud& cloud, const CellGrid& grid, const std::vector<in
       for (int u = 0; u < grid.width; ++u) {
         const int count = GatherCandidates(grid, region, u, v, candidates);
         if (count == 0) continue;
+        const auto assign = OneRegion(candidates, count) ? RegionWithinAnyGate : NearestRegion;
         for (int dv = 0; dv < grid.step; ++dv) {
           const uint32_t y = static_cast<uint32_t>(v * grid.step + dv);
           if (y >= cloud.height) break;
@@ -369,7 +391,7 @@ void AssignPixels(const Cloud& cloud, const CellGrid& grid, const std::vector<in
             if (x >= cloud.width) break;
             const uint32_t p = y * cloud.width + x;
             if (!IsFinitePoint(cloud.points[p])) continue;
-            out.point_segment[p] = NearestRegion(candidates, count, cloud.points[p]);
+            out.point_segment[p] = assign(candidates, count, cloud.points[p]);
           }
         }
       }
