@@ -90,8 +90,7 @@ namespace {
 class SegmentCellSlots {
  public:
   explicit SegmentCellSlots(size_t max_cells) {
-    size_t capacity = 16;
-    while (capacity < 2 * max_cells) capacity *= 2;
+    const size_t capacity = OpenAddressingCapacity(max_cells);
     mask_ = capacity - 1;
     keys_.resize(capacity);
     values_.resize(capacity);
@@ -101,7 +100,7 @@ class SegmentCellSlots {
   void NextSegment() { ++stamp_; }
   /// The index stored for key, or stores and returns value when the key is new (inserted set).
   uint32_t FindOrInsert(int64_t key, uint32_t value, bool* inserted) {
-    size_t slot = (static_cast<uint64_t>(key) * 0x9E3779B97F4A7C15ull >> 20) & mask_;
+    size_t slot = VoxelKeyHash(key) & mask_;
     while (stamps_[slot] == stamp_) {
       if (keys_[slot] == key) {
         *inserted = false;

@@ -11,6 +11,20 @@
 
 namespace affmap::plugins {
 
+/// The slot hash of a voxel key for the open-addressing tables over voxel keys (Fibonacci
+/// hashing: the key's bits mixed into the high bits, taken from bit 20 up).
+inline size_t VoxelKeyHash(int64_t key) {
+  return static_cast<size_t>((static_cast<uint64_t>(key) * 0x9E3779B97F4A7C15ull) >> 20);
+}
+
+/// A power-of-two table size (at least 16) keeping an open-addressing table of `entries` keys at
+/// most half full.
+inline size_t OpenAddressingCapacity(size_t entries) {
+  size_t capacity = 16;
+  while (capacity < 2 * entries) capacity *= 2;
+  return capacity;
+}
+
 /// Items grouped by voxel key. Build once from (key, item) pairs; Find a key's items.
 template <typename Item>
 class VoxelIndex {
@@ -26,8 +40,7 @@ class VoxelIndex {
   explicit VoxelIndex(std::vector<std::pair<int64_t, Item>> keyed) {
     std::stable_sort(keyed.begin(), keyed.end(),
                      [](const auto& a, const auto& b) { return a.first < b.first; });
-    size_t capacity = 16;
-    while (capacity < 2 * keyed.size()) capacity *= 2;
+    const size_t capacity = OpenAddressingCapacity(keyed.size());
     mask_ = capacity - 1;
     slots_.assign(capacity, Slot{});
     items_.reserve(keyed.size());
@@ -48,7 +61,7 @@ class VoxelIndex {
 
   /// The items of a key, empty when it has none.
   std::span<const Item> Find(int64_t key) const {
-    for (size_t slot = Hash(key) & mask_;; slot = (slot + 1) & mask_) {
+    for (size_t slot = VoxelKeyHash(key) & mask_;; slot = (slot + 1) & mask_) {
       const Slot& s = slots_[slot];
       if (s.count == 0) return {};
       if (s.key == key) return items(s);
@@ -58,12 +71,8 @@ class VoxelIndex {
  private:
   using Slot = Run;  ///< a hash slot: a run, or empty when its count is 0
 
-  static size_t Hash(int64_t key) {
-    return static_cast<size_t>((static_cast<uint64_t>(key) * 0x9E3779B97F4A7C15ull) >> 20);
-  }
-
   void Insert(int64_t key) {
-    size_t slot = Hash(key) & mask_;
+    size_t slot = VoxelKeyHash(key) & mask_;
     while (slots_[slot].count != 0) slot = (slot + 1) & mask_;
     slots_[slot] = {key, static_cast<uint32_t>(items_.size()), 0};
     last_slot_ = slot;

@@ -561,7 +561,7 @@ class HypothesisBuilder {
       const Eigen::Vector3i occupied = VoxelOfKey(runs[r].key);
       const int dz = occupied.z() - cell.z();
       if (dz > last_dz) break;
-      if (dz < first_dz || InIgnoredBand(occupied)) continue;
+      if (InIgnoredBand(occupied)) continue;  // ColumnFrom starts at first_dz
       const auto entries = grid_.items(runs[r]);
       count += std::any_of(entries.begin(), entries.end(),
                            [&](const CellEntry& e) { return MayBlock(o, e.segment, true); });
