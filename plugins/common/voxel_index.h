@@ -4,6 +4,7 @@
 #pragma once
 
 #include <algorithm>
+#include <array>
 #include <cstdint>
 #include <span>
 #include <utility>
@@ -25,6 +26,45 @@ inline size_t OpenAddressingCapacity(size_t entries) {
   return capacity;
 }
 
+/// Sorts (VoxelKey, item) pairs by key, keeping the given order among equal keys. A room spans a
+/// few hundred cells per axis, so a counting sort per 21-bit coordinate field (least significant
+/// first, skipping fields that do not vary) beats a comparison sort; fields spanning more than
+/// 2^16 values fall back to std::stable_sort.
+template <typename Item>
+void StableSortByVoxelKey(std::vector<std::pair<int64_t, Item>>& keyed) {
+  constexpr int64_t kFieldMask = (int64_t{1} << 21) - 1;
+  constexpr int64_t kMaxFieldRange = int64_t{1} << 16;
+  if (keyed.empty()) return;
+  std::array<int64_t, 3> low{kFieldMask, kFieldMask, kFieldMask}, high{0, 0, 0};
+  for (const auto& [key, item] : keyed) {
+    for (int f = 0; f < 3; ++f) {
+      const int64_t field = (key >> (21 * f)) & kFieldMask;
+      low[f] = std::min(low[f], field);
+      high[f] = std::max(high[f], field);
+    }
+  }
+  for (int f = 0; f < 3; ++f) {
+    if (high[f] - low[f] >= kMaxFieldRange) {
+      std::stable_sort(keyed.begin(), keyed.end(),
+                       [](const auto& a, const auto& b) { return a.first < b.first; });
+      return;
+    }
+  }
+  std::vector<std::pair<int64_t, Item>> sorted(keyed.size());
+  std::vector<uint32_t> start;
+  for (int f = 0; f < 3; ++f) {
+    if (high[f] == low[f]) continue;
+    const auto field_of = [&](int64_t key) {
+      return static_cast<size_t>(((key >> (21 * f)) & kFieldMask) - low[f]);
+    };
+    start.assign(static_cast<size_t>(high[f] - low[f]) + 2, 0);
+    for (const auto& entry : keyed) ++start[field_of(entry.first) + 1];
+    for (size_t i = 1; i < start.size(); ++i) start[i] += start[i - 1];
+    for (auto& entry : keyed) sorted[start[field_of(entry.first)]++] = std::move(entry);
+    keyed.swap(sorted);
+  }
+}
+
 /// Items grouped by voxel key. Build once from (key, item) pairs; Find a key's items.
 template <typename Item>
 class VoxelIndex {
@@ -38,8 +78,7 @@ class VoxelIndex {
 
   /// Groups the items by key, keeping their given order within a key.
   explicit VoxelIndex(std::vector<std::pair<int64_t, Item>> keyed) {
-    std::stable_sort(keyed.begin(), keyed.end(),
-                     [](const auto& a, const auto& b) { return a.first < b.first; });
+    StableSortByVoxelKey(keyed);
     const size_t capacity = OpenAddressingCapacity(keyed.size());
     mask_ = capacity - 1;
     slots_.assign(capacity, Slot{});
