@@ -2,8 +2,10 @@
 
 #include <Eigen/Eigenvalues>
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <map>
+#include <span>
 
 #include "voxel_index.h"
 
@@ -178,22 +180,30 @@ std::vector<std::vector<SegmentNeighbour>> FindNeighbourSegments(
     touched.clear();
   };
   const float threshold2 = threshold_m * threshold_m;
+  Eigen::Vector3i last_bucket;
+  std::array<std::span<const uint32_t>, 27> around;  // the buckets around last_bucket
   for (size_t v = 0; v < voxels.size(); ++v) {
     const SegmentVoxel& voxel = voxels[v];
     if (v > 0 && voxels[v - 1].segment != voxel.segment) flush(voxels[v - 1].segment);
     const Eigen::Vector3i b = VoxelOf(voxel.mean, threshold_m);
-    for (int dz = -1; dz <= 1; ++dz)
-      for (int dy = -1; dy <= 1; ++dy)
-        for (int dx = -1; dx <= 1; ++dx) {
-          for (uint32_t other : buckets.Find(VoxelKey(b.x() + dx, b.y() + dy, b.z() + dz))) {
-            const SegmentVoxel& o = voxels[other];
-            if (o.segment <= voxel.segment) continue;
-            const float d2 = (o.mean - voxel.mean).squaredNorm();
-            if (d2 > threshold2) continue;
-            if (best_d2[o.segment] == INFINITY) touched.push_back(o.segment);
-            best_d2[o.segment] = std::min(best_d2[o.segment], d2);
-          }
-        }
+    if (v == 0 || b != last_bucket) {  // consecutive voxels of a segment often share a bucket
+      last_bucket = b;
+      int n = 0;
+      for (int dz = -1; dz <= 1; ++dz)
+        for (int dy = -1; dy <= 1; ++dy)
+          for (int dx = -1; dx <= 1; ++dx)
+            around[n++] = buckets.Find(VoxelKey(b.x() + dx, b.y() + dy, b.z() + dz));
+    }
+    for (const std::span<const uint32_t> bucket : around) {
+      for (uint32_t other : bucket) {
+        const SegmentVoxel& o = voxels[other];
+        if (o.segment <= voxel.segment) continue;
+        const float d2 = (o.mean - voxel.mean).squaredNorm();
+        if (d2 > threshold2) continue;
+        if (best_d2[o.segment] == INFINITY) touched.push_back(o.segment);
+        best_d2[o.segment] = std::min(best_d2[o.segment], d2);
+      }
+    }
   }
   if (!voxels.empty()) flush(voxels.back().segment);
   std::vector<std::vector<SegmentNeighbour>> neighbours(num_segments);
