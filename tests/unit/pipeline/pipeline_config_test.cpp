@@ -65,6 +65,16 @@ TEST(PipelineConfigTest, TheContextPluginTakesThePipelineThreadsOrItsOwn) {
   auto refused = BuiltinFeatureExtractor(config);
   ASSERT_FALSE(refused.ok());
   EXPECT_NE(refused.status().message().find("threads"), std::string::npos);
+  // The pipeline's count reaches the plugin: one it refuses (JSON configs stop at 16 before)
+  // makes it fail, unless the plugin's own value takes its place.
+  config.threads = 17;
+  config.context_features_json = "{}";
+  auto passed_on = BuiltinFeatureExtractor(config);
+  ASSERT_FALSE(passed_on.ok());
+  EXPECT_NE(passed_on.status().message().find("features_context"), std::string::npos);
+  EXPECT_NE(passed_on.status().message().find("threads"), std::string::npos);
+  config.context_features_json = R"({"threads": 2})";
+  EXPECT_TRUE(BuiltinFeatureExtractor(config).ok());
 }
 
 }  // namespace
