@@ -44,3 +44,8 @@ endforeach()
 get_property(sanitized_tests GLOBAL PROPERTY AFFMAP_SANITIZED_TESTS)
 list(JOIN sanitized_tests "\n" sanitized_lines)
 file(WRITE ${CMAKE_BINARY_DIR}/sanitized-tests.txt "${sanitized_lines}\n")
+
+# Command-line checks of `affmap` that run the binary itself.
+add_test(NAME cli_train_also_train
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/train_also_train.sh $<TARGET_FILE:affmap>)
+set_tests_properties(cli_train_also_train PROPERTIES TIMEOUT 300 LABELS cli)

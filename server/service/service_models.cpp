@@ -2,6 +2,8 @@
 // grouped cross-validation, a model stored and optionally activated; activation re-scores.
 #include <cstdio>
 #include <filesystem>
+#include <map>
+#include <set>
 #include <sstream>
 
 #include "grouping/entropy.h"
@@ -101,6 +103,9 @@ void AffmapService::RunTraining(int64_t job_id, TrainRequest request) {
   UpdateJob(job, "running", 0.05, "gathering labelled segments");
   const size_t cols = FeatureNames().size();
   TrainingRows rows;
+  // Cross-validation groups: one per scan, numbered densely (a scan id need not fit an int, and
+  // a negative group would mean "train only"), then one per generated scene.
+  std::map<int64_t, int> group_of_scan;
   if (request.use_labelled) {
     auto labelled = store_->LabelledSegments(request.maps);
     if (!labelled.ok()) return fail(labelled.status());
@@ -108,7 +113,8 @@ void AffmapService::RunTraining(int64_t job_id, TrainRequest request) {
       if (s.features.size() != cols || !s.labels) continue;
       rows.features.push_back(s.features);
       rows.truth.push_back(s.labels->labels);
-      rows.group.push_back(static_cast<int>(s.scan_id));
+      const int next_group = static_cast<int>(group_of_scan.size());
+      rows.group.push_back(group_of_scan.try_emplace(s.scan_id, next_group).first->second);
     }
     rows.sources.push_back(std::to_string(rows.truth.size()) + " labelled segments");
   }
@@ -131,7 +137,7 @@ void AffmapService::RunTraining(int64_t job_id, TrainRequest request) {
     std::error_code ignored;
     std::filesystem::remove_all(folder, ignored);
     if (!scene_rows.ok()) return fail(scene_rows.status());
-    const int group_offset = 1 << 30;  // apart from scan ids
+    const int group_offset = static_cast<int>(group_of_scan.size());  // after the scans'
     for (Eigen::Index r = 0; r < scene_rows->features.rows(); ++r) {
       std::vector<float> row(cols);
       for (size_t c = 0; c < cols; ++c) row[c] = scene_rows->features(r, c);

@@ -3,8 +3,10 @@
 // trained on every scene.
 #include <charconv>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <set>
 
 #include "app/cli/pipeline_setup.h"
 #include "learning/classifier.h"
@@ -44,6 +46,27 @@ Result<nlohmann::json> TrainingOptions(const ParsedArgs& parsed) {
     options["l2"] = l2;
   }
   return options;
+}
+
+/// An error naming a scene folder given both to --scenes and to --also-train: its rows would be
+/// scored by folds that trained on them.
+Status CheckDisjoint(const std::vector<std::string>& scored,
+                     const std::vector<std::string>& train_only) {
+  auto scored_folders = FindSceneFolders({scored.begin(), scored.end()});
+  auto train_folders = FindSceneFolders({train_only.begin(), train_only.end()});
+  if (!scored_folders.ok()) return scored_folders.status();
+  if (!train_folders.ok()) return train_folders.status();
+  std::set<std::filesystem::path> scored_set;
+  for (const auto& folder : *scored_folders) {
+    scored_set.insert(std::filesystem::weakly_canonical(folder));
+  }
+  for (const auto& folder : *train_folders) {
+    if (scored_set.count(std::filesystem::weakly_canonical(folder))) {
+      return Status(ErrorCode::kInvalidArgument,
+                    folder.string() + " is in both --scenes and --also-train");
+    }
+  }
+  return Status::Ok();
 }
 
 ModelFile DescribeModel(const LabelledRows& rows, const Classifier& classifier) {
@@ -101,6 +124,13 @@ int RunTrain(const Args& args) {
     return UsageError("train", "unknown classifier '" + classifier_name + "'", Usage());
   }
 
+  const auto also_train = parsed->values("also-train");
+  if (!also_train.empty()) {
+    if (Status disjoint = CheckDisjoint(scenes, also_train); !disjoint.ok()) {
+      return UsageError("train", disjoint.message(), Usage());
+    }
+  }
+
   auto loaded_config = LoadPipelineConfig(*parsed);
   if (!loaded_config.ok()) return Failure("train", loaded_config.status());
   const PipelineConfig config = *loaded_config;
@@ -108,8 +138,8 @@ int RunTrain(const Args& args) {
   if (!extractor.ok()) return Failure("train", extractor.status());
   auto rows = LoadLabelledRows(scenes, *extractor, config);
   if (!rows.ok()) return Failure("train", rows.status());
-  if (const auto also = parsed->values("also-train"); !also.empty()) {
-    auto extra = LoadLabelledRows(also, *extractor, config);
+  if (!also_train.empty()) {
+    auto extra = LoadLabelledRows(also_train, *extractor, config);
     if (!extra.ok()) return Failure("train", extra.status());
     if (Status added = AppendLabelledRows(*rows, std::move(*extra), /*train_only=*/true);
         !added.ok()) {

@@ -95,6 +95,7 @@ TEST(ScenePredictionTest, AppendedTrainOnlyRowsKeepTheirOriginAndNeedTheSameProf
   ASSERT_GT(scored_count, 0u);
   ASSERT_GT(extra_count, 0u);
   const Eigen::VectorXf last_extra_row = extra_rows->features.row(extra_count - 1).transpose();
+  const Eigen::VectorXf first_row = rows->features.row(0).transpose();
   ASSERT_TRUE(AppendLabelledRows(*rows, std::move(*extra_rows), /*train_only=*/true).ok());
   ASSERT_EQ(rows->truth.size(), scored_count + extra_count);
   ASSERT_EQ(static_cast<size_t>(rows->features.rows()), scored_count + extra_count);
@@ -103,10 +104,19 @@ TEST(ScenePredictionTest, AppendedTrainOnlyRowsKeepTheirOriginAndNeedTheSameProf
   EXPECT_EQ(rows->group.back(), -1);
   EXPECT_EQ(rows->origin.back().scene, 1);
   EXPECT_EQ(Eigen::VectorXf(rows->features.bottomRows(1).transpose()), last_extra_row);
+  EXPECT_EQ(Eigen::VectorXf(rows->features.row(0).transpose()), first_row);  // kept
+  // Scored rows appended keep their own scene as their group, past the scenes before them.
+  auto more_scored = BuildLabelledRows({extra.folder}, *extractor, PipelineConfig{}, progress);
+  ASSERT_TRUE(more_scored.ok());
+  ASSERT_TRUE(AppendLabelledRows(*rows, std::move(*more_scored), /*train_only=*/false).ok());
+  EXPECT_EQ(rows->group.back(), 2);
+  EXPECT_EQ(rows->origin.back().scene, 2);
+  EXPECT_EQ(rows->scene_names.size(), 3u);
+  const size_t before_refusal = rows->truth.size();
   const Status refused = AppendLabelledRows(*rows, std::move(*small_rows), true);
   ASSERT_FALSE(refused.ok());
   EXPECT_NE(refused.message().find("robot profiles"), std::string::npos);
-  EXPECT_EQ(rows->truth.size(), scored_count + extra_count);  // nothing appended
+  EXPECT_EQ(rows->truth.size(), before_refusal);  // nothing appended
   for (const Scene* scene : {&scored, &extra, &other_profile}) {
     fs::remove_all(scene->folder.parent_path());
   }
