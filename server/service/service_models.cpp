@@ -137,13 +137,16 @@ void AffmapService::RunTraining(int64_t job_id, TrainRequest request) {
     std::error_code ignored;
     std::filesystem::remove_all(folder, ignored);
     if (!scene_rows.ok()) return fail(scene_rows.status());
+    // With enough labelled scans to cross-validate, the generated scenes train every fold and
+    // Table II scores the site's own scans; otherwise the scenes are scored too.
+    const bool scenes_train_only = static_cast<int>(group_of_scan.size()) >= request.folds;
     const int group_offset = static_cast<int>(group_of_scan.size());  // after the scans'
     for (Eigen::Index r = 0; r < scene_rows->features.rows(); ++r) {
       std::vector<float> row(cols);
       for (size_t c = 0; c < cols; ++c) row[c] = scene_rows->features(r, c);
       rows.features.push_back(std::move(row));
       rows.truth.push_back(scene_rows->truth[r]);
-      rows.group.push_back(group_offset + scene_rows->group[r]);
+      rows.group.push_back(scenes_train_only ? -1 : group_offset + scene_rows->group[r]);
     }
     rows.sources.push_back(std::to_string(scene_rows->truth.size()) + " segments of " +
                            std::to_string(scene_rows->scene_names.size()) + " generated scenes");
@@ -156,7 +159,8 @@ void AffmapService::RunTraining(int64_t job_id, TrainRequest request) {
   const Eigen::MatrixXf features = ToMatrix(rows.features, cols);
   const nlohmann::json options = {{"l2", request.l2}};
   nlohmann::json table2 = nullptr;
-  const std::set<int> groups(rows.group.begin(), rows.group.end());
+  std::set<int> groups(rows.group.begin(), rows.group.end());
+  groups.erase(-1);  // train-only rows are no cross-validation group
   if (request.folds >= 2 && static_cast<int>(groups.size()) >= request.folds) {
     UpdateJob(job, "running", 0.6, "cross-validating");
     auto cv = CrossValidate(features, rows.truth, rows.group, request.folds,

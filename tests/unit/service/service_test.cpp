@@ -1,13 +1,15 @@
 // The service end to end on generated office views: upload, queries, labels, objects, delete,
 // restart from the same data folder, and a full queue. A real SQLite file in a temp folder.
-#include "service/affmap_service.h"
-
-#include <filesystem>
-#include <random>
-
 #include <gtest/gtest.h>
 
+#include <chrono>
+#include <filesystem>
+#include <random>
+#include <set>
+#include <thread>
+
 #include "cloud_io/pcd_writer.h"
+#include "service/affmap_service.h"
 #include "synth/generator.h"
 
 namespace affmap {
@@ -15,8 +17,8 @@ namespace {
 
 std::filesystem::path FreshFolder() {
   std::random_device random;
-  auto folder = std::filesystem::temp_directory_path() /
-                ("affmap-service-test-" + std::to_string(random()));
+  auto folder =
+      std::filesystem::temp_directory_path() / ("affmap-service-test-" + std::to_string(random()));
   std::filesystem::remove_all(folder);
   return folder;
 }
@@ -80,13 +82,14 @@ TEST_F(ServiceTest, UploadsAreStoredQueriedMergedAndSurviveARestart) {
     auto ranked = service->Candidates("lab", query);
     ASSERT_TRUE(ranked.ok());
     ASSERT_FALSE(ranked->empty());
-    for (size_t i = 1; i < ranked->size(); ++i) EXPECT_GE((*ranked)[i - 1].score, (*ranked)[i].score);
+    for (size_t i = 1; i < ranked->size(); ++i)
+      EXPECT_GE((*ranked)[i - 1].score, (*ranked)[i].score);
 
     auto segmentation = service->Segmentation("lab", scan_ids[0]);
     ASSERT_TRUE(segmentation.ok());
     ASSERT_EQ(segmentation->point_segment.size(), 640u * 480u);
-    const int32_t first_segment = *std::max_element(segmentation->point_segment.begin(),
-                                                    segmentation->point_segment.end());
+    const int32_t first_segment =
+        *std::max_element(segmentation->point_segment.begin(), segmentation->point_segment.end());
     auto detail = service->Segment("lab", first_segment);
     ASSERT_TRUE(detail.ok()) << detail.status().ToString();
     EXPECT_EQ(detail->summary.scan_id, scan_ids[0]);
@@ -132,6 +135,68 @@ TEST_F(ServiceTest, UploadsAreStoredQueriedMergedAndSurviveARestart) {
   map = reopened->GetMap("lab");
   EXPECT_EQ(map->num_scans, 1);
   EXPECT_LT(map->num_segments, segments);
+}
+
+/// Waits (at most 300 s) for a job to end; its last record.
+store::JobRecord WaitForJob(const AffmapService& service, int64_t id) {
+  for (int i = 0; i < 3000; ++i) {
+    auto job = service.GetJob(id);
+    EXPECT_TRUE(job.ok());
+    if (!job.ok() || job->state == "succeeded" || job->state == "failed") return *job;
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  }
+  ADD_FAILURE() << "job " << id << " did not end";
+  return {};
+}
+
+TEST_F(ServiceTest, GeneratedScenesTrainButTableTwoScoresTheLabelledScans) {
+  auto service = Open();
+  ASSERT_TRUE(service);
+  for (UploadRequest& upload : SceneUploads(7, "site")) {
+    ASSERT_TRUE(service->Upload(std::move(upload)).ok());
+  }
+  int64_t total = 0;
+  SegmentFilter all;
+  all.limit = 100000;
+  auto segments = service->Segments("site", all, &total);
+  ASSERT_TRUE(segments.ok());
+  store::LabelRecord labels;
+  labels.labels[kGraspable] = true;
+  labels.by = "tester";
+  labels.at = "2026-12-18T00:00:00.000Z";
+  std::set<int64_t> scans;
+  size_t labelled = 0;
+  for (const SegmentSummary& segment : *segments) {
+    if (segment.index_in_scan % 3 != 0) continue;  // a third of each scan's segments
+    labels.labels[kLiftable] = segment.index_in_scan % 2 == 0;
+    ASSERT_TRUE(service->PutLabels("site", segment.id, labels, false).ok());
+    scans.insert(segment.scan_id);
+    ++labelled;
+  }
+  ASSERT_EQ(scans.size(), 2u);
+
+  TrainRequest request;
+  request.maps = {"site"};
+  request.use_labelled = true;
+  request.synthetic_seeds = std::make_pair(uint64_t{1}, uint64_t{1});
+  request.folds = 2;
+  auto job_id = service->StartTraining(request);
+  ASSERT_TRUE(job_id.ok()) << job_id.status().ToString();
+  const store::JobRecord job = WaitForJob(*service, *job_id);
+  ASSERT_EQ(job.state, "succeeded") << job.error_json;
+  const auto result = nlohmann::json::parse(job.result_json);
+  // Two labelled scans make the two folds; the generated scene's segments train them only.
+  EXPECT_EQ(result["table2"]["segments"].get<size_t>(), labelled);
+  EXPECT_NE(job.message.find("trained on"), std::string::npos);
+
+  // With three folds the two scans are too few: the generated scene's views are scored too.
+  request.folds = 3;
+  auto mixed_id = service->StartTraining(request);
+  ASSERT_TRUE(mixed_id.ok());
+  const store::JobRecord mixed = WaitForJob(*service, *mixed_id);
+  ASSERT_EQ(mixed.state, "succeeded") << mixed.error_json;
+  const auto mixed_result = nlohmann::json::parse(mixed.result_json);
+  EXPECT_GT(mixed_result["table2"]["segments"].get<size_t>(), labelled);
 }
 
 TEST_F(ServiceTest, BadUploadsAreRefusedWithTheirCauseAndStoreNothing) {
