@@ -66,40 +66,24 @@ struct AxisRows {
   std::vector<int64_t> row_key;    ///< per place in order, the row (the other two coordinates)
 };
 
-/// A stable counting sort of `order` by one coordinate of each run's cell: runs keep their
-/// relative order within a value. The coordinates span a room, a few hundred cells.
-void StableSortByCoordinate(std::span<const Eigen::Vector3i> cells, int coordinate,
-                            std::vector<uint32_t>& order) {
-  int low = INT32_MAX, high = INT32_MIN;
-  for (const Eigen::Vector3i& c : cells) {
-    low = std::min(low, c[coordinate]);
-    high = std::max(high, c[coordinate]);
-  }
-  std::vector<uint32_t> start(static_cast<size_t>(high - low) + 2, 0);
-  for (const Eigen::Vector3i& c : cells) ++start[c[coordinate] - low + 1];
-  std::partial_sum(start.begin(), start.end(), start.begin());
-  std::vector<uint32_t> sorted(order.size());
-  for (uint32_t r : order) sorted[start[cells[r][coordinate] - low]++] = r;
-  order.swap(sorted);
-}
-
-/// Builds the rows of `axis` over the cells of the runs, given in increasing key order (x, then
-/// y, then z). Two stable passes order them by (y, z, x) for rows along x, by (x, z, y) along y.
+/// Builds the rows of `axis` over the cells of the runs: the cells keyed with the axis's
+/// coordinate in the low bits, sorted by those keys.
 AxisRows BuildAxisRows(std::span<const Eigen::Vector3i> cells, int axis) {
+  const int other = axis == 0 ? 1 : 0;
+  std::vector<std::pair<int64_t, uint32_t>> keyed(cells.size());
+  for (size_t r = 0; r < cells.size(); ++r) {
+    const Eigen::Vector3i& c = cells[r];
+    keyed[r] = {VoxelKey(c[other], c.z(), c[axis]), static_cast<uint32_t>(r)};
+  }
+  StableSortByVoxelKey(keyed);
   AxisRows rows;
   rows.order.resize(cells.size());
-  std::iota(rows.order.begin(), rows.order.end(), 0u);
-  if (!cells.empty()) {
-    StableSortByCoordinate(cells, 2, rows.order);
-    StableSortByCoordinate(cells, axis == 0 ? 1 : 0, rows.order);
-  }
   rows.position.resize(cells.size());
   rows.row_key.resize(cells.size());
-  const int other = axis == 0 ? 1 : 0;
-  for (size_t i = 0; i < rows.order.size(); ++i) {
-    const Eigen::Vector3i& c = cells[rows.order[i]];
-    rows.position[rows.order[i]] = static_cast<uint32_t>(i);
-    rows.row_key[i] = VoxelKey(c[other], c.z(), 0);
+  for (size_t i = 0; i < keyed.size(); ++i) {
+    rows.order[i] = keyed[i].second;
+    rows.position[keyed[i].second] = static_cast<uint32_t>(i);
+    rows.row_key[i] = keyed[i].first >> 21;  // the other two coordinates
   }
   return rows;
 }
@@ -121,10 +105,6 @@ class OccupancyGrid {
     const std::vector<Eigen::Vector3i> cells = RunCells(cells_);
     for (int axis = 0; axis < 2; ++axis) rows_[axis] = BuildAxisRows(cells, axis);
   }
-  /// The segments in a cell, in segment order (empty when none).
-  std::span<const CellEntry> At(const Eigen::Vector3i& c) const {
-    return cells_.Find(VoxelKey(c.x(), c.y(), c.z()));
-  }
   /// Every occupied cell's run of entries, in increasing key order.
   auto runs() const { return cells_.runs(); }
   /// A run's entries.
@@ -141,7 +121,7 @@ class OccupancyGrid {
                                         [&](uint32_t r, int64_t k) { return runs[r].key < k; });
     return column.subspan(static_cast<size_t>(first - column.begin()));
   }
-  /// Calls visit(run index, steps) for each occupied cell of run r's row along `axis` (0: x,
+  /// Calls visit(run index) for each occupied cell of run r's row along `axis` (0: x,
   /// 1: y) that lies 1 to max_steps cells from it in the direction `sign` (+1 or -1), nearest
   /// first.
   template <typename Visit>
@@ -156,7 +136,7 @@ class OccupancyGrid {
       if (rows.row_key[i] != row) return;
       const int steps = (VoxelOfKey(runs[rows.order[i]].key)[axis] - from) * sign;
       if (steps > max_steps) return;
-      visit(rows.order[i], steps);
+      visit(rows.order[i]);
     }
   }
 
@@ -630,7 +610,7 @@ class HypothesisBuilder {
         if (InIgnoredBand(cell)) continue;  // and so is every cell of its row
         const float front_m = FrontAlong(o, grid_.items(runs[r]), u);
         // The occupied cells 1 .. steps + 1 along u: the cells between hold nothing to meet.
-        grid_.ForEachAlongRow(r, axis, sign, steps + 1, [&](uint32_t moved, int) {
+        grid_.ForEachAlongRow(r, axis, sign, steps + 1, [&](uint32_t moved) {
           const float gap_m = GapAlong(o, front_m, grid_.items(runs[moved]), u);
           if (gap_m <= limits_.block_clearance_m) {
             ++hits;
