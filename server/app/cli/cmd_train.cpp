@@ -50,23 +50,24 @@ Result<nlohmann::json> TrainingOptions(const ParsedArgs& parsed) {
 
 /// An error naming a scene folder given both to --scenes and to --also-train: its rows would be
 /// scored by folds that trained on them.
-Status CheckDisjoint(const std::vector<std::string>& scored,
-                     const std::vector<std::string>& train_only) {
-  auto scored_folders = FindSceneFolders({scored.begin(), scored.end()});
-  auto train_folders = FindSceneFolders({train_only.begin(), train_only.end()});
-  if (!scored_folders.ok()) return scored_folders.status();
-  if (!train_folders.ok()) return train_folders.status();
+Status CheckDisjoint(const std::vector<std::filesystem::path>& scored_folders,
+                     const std::vector<std::filesystem::path>& train_folders) {
   std::set<std::filesystem::path> scored_set;
-  for (const auto& folder : *scored_folders) {
+  for (const auto& folder : scored_folders) {
     scored_set.insert(std::filesystem::weakly_canonical(folder));
   }
-  for (const auto& folder : *train_folders) {
+  for (const auto& folder : train_folders) {
     if (scored_set.count(std::filesystem::weakly_canonical(folder))) {
       return Status(ErrorCode::kInvalidArgument,
                     folder.string() + " is in both --scenes and --also-train");
     }
   }
   return Status::Ok();
+}
+
+/// The scene folders under the roots of a flag (scene folders or folders of them).
+Result<std::vector<std::filesystem::path>> SceneFoldersOf(const std::vector<std::string>& roots) {
+  return FindSceneFolders({roots.begin(), roots.end()});
 }
 
 ModelFile DescribeModel(const LabelledRows& rows, const Classifier& classifier) {
@@ -124,11 +125,12 @@ int RunTrain(const Args& args) {
     return UsageError("train", "unknown classifier '" + classifier_name + "'", Usage());
   }
 
-  const auto also_train = parsed->values("also-train");
-  if (!also_train.empty()) {
-    if (Status disjoint = CheckDisjoint(scenes, also_train); !disjoint.ok()) {
-      return UsageError("train", disjoint.message(), Usage());
-    }
+  auto scored_folders = SceneFoldersOf(scenes);
+  if (!scored_folders.ok()) return Failure("train", scored_folders.status());
+  auto train_folders = SceneFoldersOf(parsed->values("also-train"));
+  if (!train_folders.ok()) return Failure("train", train_folders.status());
+  if (Status disjoint = CheckDisjoint(*scored_folders, *train_folders); !disjoint.ok()) {
+    return UsageError("train", disjoint.message(), Usage());
   }
 
   auto loaded_config = LoadPipelineConfig(*parsed);
@@ -136,10 +138,10 @@ int RunTrain(const Args& args) {
   const PipelineConfig config = *loaded_config;
   auto extractor = BuiltinFeatureExtractor(config);
   if (!extractor.ok()) return Failure("train", extractor.status());
-  auto rows = LoadLabelledRows(scenes, *extractor, config);
+  auto rows = BuildLabelledRows(*scored_folders, *extractor, config, std::cerr);
   if (!rows.ok()) return Failure("train", rows.status());
-  if (!also_train.empty()) {
-    auto extra = LoadLabelledRows(also_train, *extractor, config);
+  if (!train_folders->empty()) {
+    auto extra = BuildLabelledRows(*train_folders, *extractor, config, std::cerr);
     if (!extra.ok()) return Failure("train", extra.status());
     if (Status added = AppendLabelledRows(*rows, std::move(*extra), /*train_only=*/true);
         !added.ok()) {
