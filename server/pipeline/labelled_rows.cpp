@@ -30,6 +30,10 @@ std::vector<uint32_t> MajorityObjectPerSegment(const Segmentation& segmentation,
 
 namespace {
 
+bool SameProfile(const RobotProfile& a, const RobotProfile& b) {
+  return RobotProfileToJson(a) == RobotProfileToJson(b);
+}
+
 struct RowBuffer {
   std::vector<std::vector<float>> features;
   LabelledRows rows;
@@ -77,7 +81,7 @@ Result<LabelledRows> BuildLabelledRows(const std::vector<std::filesystem::path>&
     }
     if (i == 0) {
       buffer.rows.profile = scene->profile;
-    } else if (RobotProfileToJson(scene->profile) != RobotProfileToJson(buffer.rows.profile)) {
+    } else if (!SameProfile(scene->profile, buffer.rows.profile)) {
       return Status(ErrorCode::kInvalidArgument,
                     scene_folders[i].string() + " is labelled for another robot profile than " +
                         scene_folders[0].string() + ": one model serves one profile");
@@ -105,8 +109,7 @@ Status AppendLabelledRows(LabelledRows& into, LabelledRows more, bool train_only
   if (more.feature_names != into.feature_names) {
     return Status(ErrorCode::kInvalidArgument, "rows to append have other feature columns");
   }
-  if (!into.scene_names.empty() &&
-      RobotProfileToJson(more.profile) != RobotProfileToJson(into.profile)) {
+  if (!into.scene_names.empty() && !SameProfile(more.profile, into.profile)) {
     return Status(ErrorCode::kInvalidArgument,
                   "scenes labelled for different robot profiles: one model serves one profile");
   }
@@ -118,7 +121,7 @@ Status AppendLabelledRows(LabelledRows& into, LabelledRows more, bool train_only
   into.features.bottomRows(more.features.rows()) = more.features;
   for (size_t r = 0; r < more.truth.size(); ++r) {
     into.truth.push_back(more.truth[r]);
-    into.group.push_back(train_only ? -1 : more.group[r] + scene_offset);
+    into.group.push_back(train_only ? kTrainOnlyGroup : more.group[r] + scene_offset);
     RowOrigin origin = more.origin[r];
     origin.scene += scene_offset;
     into.origin.push_back(origin);

@@ -13,6 +13,10 @@
 
 namespace affmap {
 
+/// The group of rows that cross-validation trains every fold on and scores in none (CrossValidate
+/// treats every negative group so).
+inline constexpr int kTrainOnlyGroup = -1;
+
 /// Where a row came from.
 struct RowOrigin {
   int scene = 0;    ///< index into LabelledRows::scene_names
@@ -44,7 +48,7 @@ Result<LabelledRows> BuildLabelledRows(const std::vector<std::filesystem::path>&
                                        const PipelineConfig& config, std::ostream& progress);
 
 /// Appends the rows of `more` to `into` (scene indices shifted past into's). Train-only rows
-/// (train_only) get group -1: cross-validation trains every fold on them and scores none. An
+/// (train_only) get kTrainOnlyGroup: cross-validation trains every fold on them and scores none. An
 /// error when the feature names or the robot profiles differ.
 Status AppendLabelledRows(LabelledRows& into, LabelledRows more, bool train_only);
 

@@ -146,7 +146,8 @@ void AffmapService::RunTraining(int64_t job_id, TrainRequest request) {
       for (size_t c = 0; c < cols; ++c) row[c] = scene_rows->features(r, c);
       rows.features.push_back(std::move(row));
       rows.truth.push_back(scene_rows->truth[r]);
-      rows.group.push_back(scenes_train_only ? -1 : group_offset + scene_rows->group[r]);
+      rows.group.push_back(scenes_train_only ? kTrainOnlyGroup
+                                             : group_offset + scene_rows->group[r]);
     }
     rows.sources.push_back(std::to_string(scene_rows->truth.size()) + " segments of " +
                            std::to_string(scene_rows->scene_names.size()) + " generated scenes");
@@ -160,7 +161,7 @@ void AffmapService::RunTraining(int64_t job_id, TrainRequest request) {
   const nlohmann::json options = {{"l2", request.l2}};
   nlohmann::json table2 = nullptr;
   std::set<int> groups(rows.group.begin(), rows.group.end());
-  groups.erase(-1);  // train-only rows are no cross-validation group
+  groups.erase(kTrainOnlyGroup);  // train-only rows are no cross-validation group
   if (request.folds >= 2 && static_cast<int>(groups.size()) >= request.folds) {
     UpdateJob(job, "running", 0.6, "cross-validating");
     auto cv = CrossValidate(features, rows.truth, rows.group, request.folds,
