@@ -13,6 +13,7 @@ add_library(affmap_pipeline STATIC
   feature_extractor.cpp
   labelled_rows.cpp
   model_evaluation.cpp
+  segmentation_quality.cpp
   pipeline_config_json.cpp
   scene_prediction.cpp
   view_pipeline.cpp

@@ -34,6 +34,23 @@ bool SameProfile(const RobotProfile& a, const RobotProfile& b) {
   return RobotProfileToJson(a) == RobotProfileToJson(b);
 }
 
+/// Each point's object when the scene scores it, else 0.
+std::vector<uint32_t> ScoredObjectPerPoint(const Scene& scene,
+                                           const std::vector<uint32_t>& labels) {
+  std::unordered_map<uint32_t, bool> scored;
+  std::vector<uint32_t> out(labels.size(), 0);
+  for (size_t i = 0; i < labels.size(); ++i) {
+    if (labels[i] == 0) continue;
+    auto [it, inserted] = scored.try_emplace(labels[i], false);
+    if (inserted) {
+      const SceneObject* object = scene.FindObject(labels[i]);
+      it->second = object != nullptr && object->evaluate;
+    }
+    if (it->second) out[i] = labels[i];
+  }
+  return out;
+}
+
 struct RowBuffer {
   std::vector<std::vector<float>> features;
   LabelledRows rows;
@@ -53,6 +70,8 @@ Status AddView(const Scene& scene, int scene_index, int view_index,
   auto features = ComputeFeatures(*segmented, *cloud, extractor);
   if (!features.ok()) return features.status();
   const auto majority = MajorityObjectPerSegment(segmented->segmentation, cloud->label);
+  buffer.rows.segmentation.AddView(segmented->segmentation.point_segment,
+                                   ScoredObjectPerPoint(scene, cloud->label));
   for (size_t s = 0; s < majority.size(); ++s) {
     const SceneObject* object = scene.FindObject(majority[s]);
     if (object == nullptr || !object->evaluate) continue;
@@ -127,6 +146,7 @@ Status AppendLabelledRows(LabelledRows& into, LabelledRows more, bool train_only
     into.origin.push_back(origin);
   }
   for (auto& name : more.scene_names) into.scene_names.push_back(std::move(name));
+  if (!train_only) into.segmentation.Add(more.segmentation);
   return Status::Ok();
 }
 

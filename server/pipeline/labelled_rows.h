@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "core/scene.h"
+#include "pipeline/segmentation_quality.h"
 #include "pipeline/view_pipeline.h"
 
 namespace affmap {
@@ -33,7 +34,8 @@ struct LabelledRows {
   std::vector<RowOrigin> origin;  ///< one per row
   std::vector<std::string> scene_names;
   std::vector<std::string> feature_names;
-  RobotProfile profile;  ///< the profile every scene's labels were computed with
+  RobotProfile profile;              ///< the profile every scene's labels were computed with
+  SegmentationQuality segmentation;  ///< of the scored views (not of train-only ones)
 };
 
 /// The majority object id per segment over labelled points (label != 0); 0 when none.

@@ -18,7 +18,7 @@ Result<ModelEvaluation> EvaluateModel(const std::vector<std::filesystem::path>& 
   if (!probabilities.ok()) return probabilities.status();
   auto table = ComputeTable2(rows->truth, *probabilities);
   if (!table.ok()) return table.status();
-  return ModelEvaluation{*table, rows->scene_names.size()};
+  return ModelEvaluation{*table, rows->scene_names.size(), rows->segmentation};
 }
 
 }  // namespace affmap

@@ -9,6 +9,7 @@
 #include "learning/metrics.h"
 #include "learning/model_file.h"
 #include "pipeline/scene_prediction.h"
+#include "pipeline/segmentation_quality.h"
 
 namespace affmap {
 
@@ -16,6 +17,7 @@ namespace affmap {
 struct ModelEvaluation {
   Table2 table;
   size_t scenes = 0;  ///< scene folders that gave rows
+  SegmentationQuality segmentation;
 };
 
 /// Segments every view of the scene folders, computes the built-in features of config,

@@ -25,6 +25,7 @@ int RunEval(const Args& args) {
   if (!evaluation.ok()) return Failure("eval", evaluation.status());
   std::printf("Table II: %zu segments of %zu scenes\n%s\n", evaluation->table.segments,
               evaluation->scenes, FormatTable2(evaluation->table).c_str());
+  std::printf("%s\n", FormatSegmentationQuality(evaluation->segmentation).c_str());
   return 0;
 }
 

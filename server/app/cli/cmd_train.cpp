@@ -165,6 +165,7 @@ int RunTrain(const Args& args) {
       }
     }
   }
+  std::printf("%s\n", FormatSegmentationQuality(rows->segmentation).c_str());
   auto classifier = Classifier::Create(descriptor);
   if (!classifier.ok()) return Failure("train", classifier.status());
   if (Status trained = classifier->Train(rows->features, rows->truth, *options); !trained.ok()) {

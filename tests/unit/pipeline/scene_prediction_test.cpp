@@ -92,6 +92,9 @@ TEST(ScenePredictionTest, AppendedTrainOnlyRowsKeepTheirOriginAndNeedTheSameProf
       BuildLabelledRows({other_profile.folder}, *extractor, PipelineConfig{}, progress);
   ASSERT_TRUE(rows.ok() && extra_rows.ok() && small_rows.ok());
   const size_t scored_count = rows->truth.size(), extra_count = extra_rows->truth.size();
+  const size_t scored_views = rows->segmentation.views;
+  ASSERT_GT(scored_views, 0u);
+  EXPECT_GT(rows->segmentation.labelled_points, rows->segmentation.unsegmented_points);
   ASSERT_GT(scored_count, 0u);
   ASSERT_GT(extra_count, 0u);
   const Eigen::VectorXf last_extra_row = extra_rows->features.row(extra_count - 1).transpose();
@@ -105,11 +108,13 @@ TEST(ScenePredictionTest, AppendedTrainOnlyRowsKeepTheirOriginAndNeedTheSameProf
   EXPECT_EQ(rows->origin.back().scene, 1);
   EXPECT_EQ(Eigen::VectorXf(rows->features.bottomRows(1).transpose()), last_extra_row);
   EXPECT_EQ(Eigen::VectorXf(rows->features.row(0).transpose()), first_row);  // kept
+  EXPECT_EQ(rows->segmentation.views, scored_views);  // train-only views are not scored
   // Scored rows appended keep their own scene as their group, past the scenes before them.
   auto more_scored = BuildLabelledRows({extra.folder}, *extractor, PipelineConfig{}, progress);
   ASSERT_TRUE(more_scored.ok());
   ASSERT_TRUE(AppendLabelledRows(*rows, std::move(*more_scored), /*train_only=*/false).ok());
   EXPECT_EQ(rows->group.back(), 2);
+  EXPECT_GT(rows->segmentation.views, scored_views);
   EXPECT_EQ(rows->origin.back().scene, 2);
   EXPECT_EQ(rows->scene_names.size(), 3u);
   const size_t before_refusal = rows->truth.size();
