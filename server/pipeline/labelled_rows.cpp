@@ -34,21 +34,10 @@ bool SameProfile(const RobotProfile& a, const RobotProfile& b) {
   return RobotProfileToJson(a) == RobotProfileToJson(b);
 }
 
-/// Each point's object when the scene scores it, else 0.
-std::vector<uint32_t> ScoredObjectPerPoint(const Scene& scene,
-                                           const std::vector<uint32_t>& labels) {
-  std::unordered_map<uint32_t, bool> scored;
-  std::vector<uint32_t> out(labels.size(), 0);
-  for (size_t i = 0; i < labels.size(); ++i) {
-    if (labels[i] == 0) continue;
-    auto [it, inserted] = scored.try_emplace(labels[i], false);
-    if (inserted) {
-      const SceneObject* object = scene.FindObject(labels[i]);
-      it->second = object != nullptr && object->evaluate;
-    }
-    if (it->second) out[i] = labels[i];
-  }
-  return out;
+/// True when Table II scores the scene's object: it is in scene.json and not "evaluate": false.
+bool IsScored(const Scene& scene, uint32_t object_id) {
+  const SceneObject* object = scene.FindObject(object_id);
+  return object != nullptr && object->evaluate;
 }
 
 struct RowBuffer {
@@ -70,16 +59,16 @@ Status AddView(const Scene& scene, int scene_index, int view_index,
   auto features = ComputeFeatures(*segmented, *cloud, extractor);
   if (!features.ok()) return features.status();
   const auto majority = MajorityObjectPerSegment(segmented->segmentation, cloud->label);
-  buffer.rows.segmentation.AddView(segmented->segmentation.point_segment,
-                                   ScoredObjectPerPoint(scene, cloud->label));
+  buffer.rows.segmentation.AddView(segmented->segmentation.point_segment, cloud->label, majority,
+                                   [&scene](uint32_t id) { return IsScored(scene, id); });
   for (size_t s = 0; s < majority.size(); ++s) {
-    const SceneObject* object = scene.FindObject(majority[s]);
-    if (object == nullptr || !object->evaluate) continue;
+    if (!IsScored(scene, majority[s])) continue;
+    const SceneObject& object = *scene.FindObject(majority[s]);
     const Eigen::VectorXf row = features->row(static_cast<Eigen::Index>(s)).transpose();
     buffer.features.emplace_back(row.data(), row.data() + row.size());
-    buffer.rows.truth.push_back(object->labels);
+    buffer.rows.truth.push_back(object.labels);
     buffer.rows.group.push_back(scene_index);
-    buffer.rows.origin.push_back({scene_index, view_index, static_cast<int>(s), object->id});
+    buffer.rows.origin.push_back({scene_index, view_index, static_cast<int>(s), object.id});
   }
   return Status::Ok();
 }

@@ -17,7 +17,7 @@ namespace affmap {
 struct ModelEvaluation {
   Table2 table;
   size_t scenes = 0;  ///< scene folders that gave rows
-  SegmentationQuality segmentation;
+  SegmentationQuality segmentation;  ///< how closely the segments follow the objects
 };
 
 /// Segments every view of the scene folders, computes the built-in features of config,

@@ -3,14 +3,13 @@
 #include <algorithm>
 #include <cstdio>
 #include <unordered_map>
-#include <vector>
+#include <utility>
 
 namespace affmap {
 namespace {
 
-constexpr double kMixedShare = 0.2;
-
-/// Points per (segment, object) pair of one view, and the totals per segment and per object.
+/// Labelled points of one view: per (segment, object) pair, per segment (any object) and per
+/// object (every point, in a segment or not).
 struct ViewCounts {
   std::unordered_map<uint64_t, size_t> pair_points;
   std::unordered_map<int32_t, size_t> segment_points;
@@ -20,6 +19,9 @@ struct ViewCounts {
 uint64_t PairKey(int32_t segment, uint32_t object) {
   return (static_cast<uint64_t>(static_cast<uint32_t>(segment)) << 32) | object;
 }
+
+int32_t SegmentOfKey(uint64_t key) { return static_cast<int32_t>(key >> 32); }
+uint32_t ObjectOfKey(uint64_t key) { return static_cast<uint32_t>(key & 0xffffffffu); }
 
 ViewCounts CountView(std::span<const int32_t> point_segment,
                      std::span<const uint32_t> point_object) {
@@ -37,42 +39,72 @@ ViewCounts CountView(std::span<const int32_t> point_segment,
   return counts;
 }
 
+/// Per segment, the points of its second largest object.
+std::unordered_map<int32_t, size_t> SecondObjectPoints(const ViewCounts& counts) {
+  std::unordered_map<int32_t, std::pair<size_t, size_t>> top_two;
+  for (const auto& [key, points] : counts.pair_points) {
+    auto& [first, second] = top_two[SegmentOfKey(key)];
+    second = std::max(second, std::min(first, points));
+    first = std::max(first, points);
+  }
+  std::unordered_map<int32_t, size_t> second;
+  for (const auto& [segment, pair] : top_two) second[segment] = pair.second;
+  return second;
+}
+
+/// Per object, the best IoU of a segment with it (labelled points of any object count).
+std::unordered_map<uint32_t, double> BestIou(const ViewCounts& counts) {
+  std::unordered_map<uint32_t, double> best;
+  for (const auto& [key, points] : counts.pair_points) {
+    const size_t united = counts.segment_points.at(SegmentOfKey(key)) +
+                          counts.object_points.at(ObjectOfKey(key)) - points;
+    double& value = best[ObjectOfKey(key)];
+    value = std::max(value, static_cast<double>(points) / static_cast<double>(united));
+  }
+  return best;
+}
+
 }  // namespace
 
 void SegmentationQuality::AddView(std::span<const int32_t> point_segment,
-                                  std::span<const uint32_t> point_object) {
+                                  std::span<const uint32_t> point_object,
+                                  std::span<const uint32_t> segment_majority,
+                                  const std::function<bool(uint32_t)>& scored) {
   const ViewCounts counts = CountView(point_segment, point_object);
+  const auto leader_of = [&](int32_t segment) {
+    const auto index = static_cast<size_t>(segment);
+    return index < segment_majority.size() ? segment_majority[index] : 0u;
+  };
+  const auto scored_segment = [&](int32_t segment) {
+    const uint32_t leader = leader_of(segment);
+    return leader != 0 && scored(leader);
+  };
   ++views;
-  // Per segment, the points of its largest and second largest object.
-  std::unordered_map<int32_t, std::pair<size_t, size_t>> top_two;
-  std::unordered_map<uint32_t, double> best_iou;
-  for (const auto& [key, points] : counts.pair_points) {
-    const auto segment = static_cast<int32_t>(key >> 32);
-    const auto object = static_cast<uint32_t>(key & 0xffffffffu);
-    auto& [first, second] = top_two[segment];
-    if (points > first) {
-      second = first;
-      first = points;
-    } else if (points > second) {
-      second = points;
-    }
-    const double iou =
-        static_cast<double>(points) / static_cast<double>(counts.segment_points.at(segment) +
-                                                          counts.object_points.at(object) - points);
-    best_iou[object] = std::max(best_iou[object], iou);
-  }
+  const auto best_iou = BestIou(counts);
   for (const auto& [object, points] : counts.object_points) {
+    if (!scored(object)) continue;
     labelled_points += points;
-    unsegmented_points += points;  // the segmented ones are taken off below
+    unsegmented_points += points;  // less its points in segments, below
     ++object_views;
-    best_iou_sum += best_iou[object];
+    const auto best = best_iou.find(object);
+    best_iou_sum += best == best_iou.end() ? 0.0 : best->second;
   }
-  for (const auto& [segment, points] : counts.segment_points) {
-    const auto [first, second] = top_two.at(segment);
-    ++segments;
+  for (const auto& [key, points] : counts.pair_points) {
+    if (!scored(ObjectOfKey(key))) continue;
     unsegmented_points -= points;
-    foreign_points += points - first;
-    if (static_cast<double>(second) > kMixedShare * static_cast<double>(points)) ++mixed_segments;
+    if (!scored_segment(SegmentOfKey(key))) {
+      unscored_segment_points += points;
+    } else if (leader_of(SegmentOfKey(key)) != ObjectOfKey(key)) {
+      foreign_points += points;
+    }
+  }
+  const auto second = SecondObjectPoints(counts);
+  for (const auto& [segment, points] : counts.segment_points) {
+    if (!scored_segment(segment)) continue;
+    ++segments;
+    const double second_share =
+        static_cast<double>(second.at(segment)) / static_cast<double>(points);
+    if (second_share > kMixedSegmentShare) ++mixed_segments;
   }
 }
 
@@ -80,6 +112,7 @@ void SegmentationQuality::Add(const SegmentationQuality& other) {
   views += other.views;
   labelled_points += other.labelled_points;
   unsegmented_points += other.unsegmented_points;
+  unscored_segment_points += other.unscored_segment_points;
   foreign_points += other.foreign_points;
   segments += other.segments;
   mixed_segments += other.mixed_segments;
@@ -87,20 +120,28 @@ void SegmentationQuality::Add(const SegmentationQuality& other) {
   best_iou_sum += other.best_iou_sum;
 }
 
-std::string FormatSegmentationQuality(const SegmentationQuality& q) {
-  const auto percent = [](size_t part, size_t whole) {
-    return whole == 0 ? 0.0 : 100.0 * static_cast<double>(part) / static_cast<double>(whole);
+std::string FormatSegmentationQuality(const SegmentationQuality& quality) {
+  const auto percent = [&](size_t part) {
+    return quality.labelled_points == 0
+               ? 0.0
+               : 100.0 * static_cast<double>(part) / static_cast<double>(quality.labelled_points);
   };
-  const size_t segmented = q.labelled_points - q.unsegmented_points;
-  char line[512];
+  const double mixed = quality.segments == 0 ? 0.0
+                                             : 100.0 * static_cast<double>(quality.mixed_segments) /
+                                                   static_cast<double>(quality.segments);
+  const double iou = quality.object_views == 0
+                         ? 0.0
+                         : quality.best_iou_sum / static_cast<double>(quality.object_views);
+  char line[640];
   std::snprintf(line, sizeof line,
-                "Segmentation: %zu segments in %zu views; of the labelled points %.1f %% are in "
-                "no segment and %.1f %% of the rest in a segment another object leads; %.1f %% "
-                "of the segments mixed (a second object over 20 %%); best segment per object "
-                "and view: mean IoU %.2f",
-                q.segments, q.views, percent(q.unsegmented_points, q.labelled_points),
-                percent(q.foreign_points, segmented), percent(q.mixed_segments, q.segments),
-                q.object_views == 0 ? 0.0 : q.best_iou_sum / static_cast<double>(q.object_views));
+                "Segmentation: %zu scored segments in %zu views; of the scored objects' points "
+                "%.1f %% are in no segment, %.1f %% in a segment an unscored object leads and "
+                "%.1f %% in a segment another object leads; %.1f %% of the scored segments "
+                "mixed (a second object over %.0f %% of their labelled points); best segment per "
+                "object and view: mean IoU %.2f",
+                quality.segments, quality.views, percent(quality.unsegmented_points),
+                percent(quality.unscored_segment_points), percent(quality.foreign_points), mixed,
+                100.0 * kMixedSegmentShare, iou);
   return line;
 }
 

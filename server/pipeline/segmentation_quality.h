@@ -5,30 +5,39 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <span>
 #include <string>
 
 namespace affmap {
 
-/// Segmentation figures summed over views; points are labelled points of scored objects.
-struct SegmentationQuality {
-  size_t views = 0;
-  size_t labelled_points = 0;     ///< points of scored objects
-  size_t unsegmented_points = 0;  ///< of those, in no segment
-  size_t foreign_points = 0;      ///< in a segment whose majority object is another one
-  size_t segments = 0;            ///< segments holding labelled points
-  size_t mixed_segments = 0;      ///< segments whose second object holds over 20 % of their points
-  size_t object_views = 0;        ///< (object, view) pairs with labelled points
-  double best_iou_sum = 0;        ///< over those pairs, the best segment's IoU with the object
+/// A segment is mixed when its second object holds more than this share of its labelled points.
+inline constexpr double kMixedSegmentShare = 0.2;
 
-  /// Adds one view: per point its segment (-1: none) and its scored object (0: none).
-  void AddView(std::span<const int32_t> point_segment, std::span<const uint32_t> point_object);
+/// Segmentation figures summed over views. "Scored" points belong to objects Table II scores;
+/// a segment is scored when its majority object is.
+struct SegmentationQuality {
+  size_t views = 0;                    ///< views added
+  size_t labelled_points = 0;          ///< points of scored objects
+  size_t unsegmented_points = 0;       ///< of those, in no segment
+  size_t unscored_segment_points = 0;  ///< in a segment led by an unscored object: no row
+  size_t foreign_points = 0;           ///< in a scored segment led by another object
+  size_t segments = 0;                 ///< scored segments
+  size_t mixed_segments = 0;           ///< of those, mixed (kMixedSegmentShare)
+  size_t object_views = 0;             ///< (scored object, view) pairs with points
+  double best_iou_sum = 0;             ///< over those pairs, the best segment's IoU with the object
+
+  /// Adds one view: per point its segment (-1: none) and its object (0: none), per segment its
+  /// majority object (MajorityObjectPerSegment; 0: none), and which objects are scored.
+  void AddView(std::span<const int32_t> point_segment, std::span<const uint32_t> point_object,
+               std::span<const uint32_t> segment_majority,
+               const std::function<bool(uint32_t)>& scored);
   /// Adds the figures of another set of views.
   void Add(const SegmentationQuality& other);
 };
 
-/// One line for people: shares of points in no segment and in a foreign segment, the mixed
-/// segments, and the mean best IoU per object and view.
+/// One line for people: the shares of scored points in no segment, in unscored segments and in
+/// another object's segment, the mixed segments, and the mean best IoU per object and view.
 std::string FormatSegmentationQuality(const SegmentationQuality& quality);
 
 }  // namespace affmap

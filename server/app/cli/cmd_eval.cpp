@@ -1,4 +1,5 @@
-// `affmap eval --scenes DIR... --model MODEL`: Table II of a model on labelled scenes.
+// `affmap eval --scenes DIR... --model MODEL`: Table II of a model on labelled scenes, and how
+// closely their segments follow the objects.
 #include <cstdio>
 #include <iostream>
 

@@ -1,6 +1,6 @@
 // `affmap train --scenes DIR... --out MODEL [--folds K] [--also-train DIR...] [--classifier NAME]
 // [--l2 L] [--options JSON]`: Table II from k-fold cross-validation grouped by scene, then a model
-// trained on every scene.
+// trained on every scene, and how closely the scored segments follow the objects.
 #include <charconv>
 #include <cstdio>
 #include <filesystem>

@@ -4,6 +4,8 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
 #include <sstream>
 
 #include "generated_scene.h"
@@ -75,6 +77,37 @@ TEST(ScenePredictionTest, RowsOfScenesLabelledForDifferentProfilesAreRefused) {
   EXPECT_NE(mixed.status().message().find("another robot profile"), std::string::npos);
   fs::remove_all(pr2.folder.parent_path());
   fs::remove_all(small.folder.parent_path());
+}
+
+/// Marks every table of the scene folder "evaluate": false in its scene.json.
+void StopScoringTables(const fs::path& folder) {
+  nlohmann::json scene;
+  std::ifstream(folder / "scene.json") >> scene;
+  for (auto& object : scene["objects"]) {
+    if (object.value("class", "") == "table") object["evaluate"] = false;
+  }
+  std::ofstream(folder / "scene.json") << scene.dump();
+}
+
+TEST(ScenePredictionTest, SegmentationFiguresCountTheScoredSegmentsAndPoints) {
+  const Scene scene = GeneratedScene(4249, "affmap_quality_test");
+  ASSERT_FALSE(scene.views.empty());
+  auto extractor = BuiltinFeatureExtractor(PipelineConfig{});
+  ASSERT_TRUE(extractor.ok());
+  std::ostringstream progress;
+  auto all = BuildLabelledRows({scene.folder}, *extractor, PipelineConfig{}, progress);
+  ASSERT_TRUE(all.ok()) << all.status().ToString();
+  EXPECT_EQ(all->segmentation.views, scene.views.size());
+  EXPECT_EQ(all->segmentation.segments, all->truth.size());  // one row per scored segment
+  EXPECT_EQ(all->segmentation.unscored_segment_points, 0u);
+  StopScoringTables(scene.folder);
+  auto no_tables = BuildLabelledRows({scene.folder}, *extractor, PipelineConfig{}, progress);
+  ASSERT_TRUE(no_tables.ok()) << no_tables.status().ToString();
+  EXPECT_LT(no_tables->truth.size(), all->truth.size());
+  EXPECT_EQ(no_tables->segmentation.segments, no_tables->truth.size());
+  EXPECT_LT(no_tables->segmentation.labelled_points, all->segmentation.labelled_points);
+  EXPECT_LT(no_tables->segmentation.object_views, all->segmentation.object_views);
+  fs::remove_all(scene.folder.parent_path());
 }
 
 TEST(ScenePredictionTest, AppendedTrainOnlyRowsKeepTheirOriginAndNeedTheSameProfile) {
