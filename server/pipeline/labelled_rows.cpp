@@ -2,32 +2,10 @@
 
 #include <nlohmann/json.hpp>
 #include <ostream>
-#include <unordered_map>
 
 #include "cloud_io/cloud_decode.h"
 
 namespace affmap {
-
-std::vector<uint32_t> MajorityObjectPerSegment(const Segmentation& segmentation,
-                                               const std::vector<uint32_t>& point_labels) {
-  std::vector<std::unordered_map<uint32_t, int>> votes(segmentation.num_segments());
-  for (size_t i = 0; i < segmentation.point_segment.size() && i < point_labels.size(); ++i) {
-    const int32_t segment = segmentation.point_segment[i];
-    if (segment >= 0 && point_labels[i] != 0) ++votes[segment][point_labels[i]];
-  }
-  std::vector<uint32_t> majority(votes.size(), 0);
-  for (size_t s = 0; s < votes.size(); ++s) {
-    int best = 0;
-    for (const auto& [object, count] : votes[s]) {
-      if (count > best || (count == best && object < majority[s])) {
-        best = count;
-        majority[s] = object;
-      }
-    }
-  }
-  return majority;
-}
-
 namespace {
 
 bool SameProfile(const RobotProfile& a, const RobotProfile& b) {
@@ -58,8 +36,11 @@ Status AddView(const Scene& scene, int scene_index, int view_index,
   if (!segmented.ok()) return segmented.status();
   auto features = ComputeFeatures(*segmented, *cloud, extractor);
   if (!features.ok()) return features.status();
-  const auto majority = MajorityObjectPerSegment(segmented->segmentation, cloud->label);
-  buffer.rows.segmentation.AddView(segmented->segmentation.point_segment, cloud->label, majority,
+  const Segmentation& segmentation = segmented->segmentation;
+  const SegmentObjectPoints counts = CountSegmentObjectPoints(
+      segmentation.point_segment, cloud->label, static_cast<size_t>(segmentation.num_segments()));
+  const std::vector<uint32_t> majority = MajorityObjects(counts);
+  buffer.rows.segmentation.AddView(counts, majority,
                                    [&scene](uint32_t id) { return IsScored(scene, id); });
   for (size_t s = 0; s < majority.size(); ++s) {
     if (!IsScored(scene, majority[s])) continue;

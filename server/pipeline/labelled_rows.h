@@ -38,10 +38,6 @@ struct LabelledRows {
   SegmentationQuality segmentation;  ///< of the scored views (not of train-only ones)
 };
 
-/// The majority object id per segment over labelled points (label != 0); 0 when none.
-std::vector<uint32_t> MajorityObjectPerSegment(const Segmentation& segmentation,
-                                               const std::vector<uint32_t>& point_labels);
-
 /// Builds rows from labelled scene folders. Segments whose majority object is missing from
 /// scene.json or marked "evaluate": false are left out. Scenes labelled for different robot
 /// profiles are an error. Progress lines go to `progress`.

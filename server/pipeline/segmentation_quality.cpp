@@ -8,104 +8,94 @@
 namespace affmap {
 namespace {
 
-/// Labelled points of one view: per (segment, object) pair, per segment (any object) and per
-/// object (every point, in a segment or not).
-struct ViewCounts {
-  std::unordered_map<uint64_t, size_t> pair_points;
-  std::unordered_map<int32_t, size_t> segment_points;
-  std::unordered_map<uint32_t, size_t> object_points;
-};
-
-uint64_t PairKey(int32_t segment, uint32_t object) {
-  return (static_cast<uint64_t>(static_cast<uint32_t>(segment)) << 32) | object;
-}
-
-int32_t SegmentOfKey(uint64_t key) { return static_cast<int32_t>(key >> 32); }
-uint32_t ObjectOfKey(uint64_t key) { return static_cast<uint32_t>(key & 0xffffffffu); }
-
-ViewCounts CountView(std::span<const int32_t> point_segment,
-                     std::span<const uint32_t> point_object) {
-  ViewCounts counts;
-  const size_t n = std::min(point_segment.size(), point_object.size());
-  for (size_t i = 0; i < n; ++i) {
-    const uint32_t object = point_object[i];
-    if (object == 0) continue;
-    ++counts.object_points[object];
-    const int32_t segment = point_segment[i];
-    if (segment < 0) continue;
-    ++counts.segment_points[segment];
-    ++counts.pair_points[PairKey(segment, object)];
-  }
-  return counts;
-}
-
-/// Per segment, the points of its second largest object.
-std::unordered_map<int32_t, size_t> SecondObjectPoints(const ViewCounts& counts) {
-  std::unordered_map<int32_t, std::pair<size_t, size_t>> top_two;
-  for (const auto& [key, points] : counts.pair_points) {
-    auto& [first, second] = top_two[SegmentOfKey(key)];
+/// The points of a segment's second largest object.
+size_t SecondLargest(const std::unordered_map<uint32_t, size_t>& objects) {
+  size_t first = 0, second = 0;
+  for (const auto& [object, points] : objects) {
     second = std::max(second, std::min(first, points));
     first = std::max(first, points);
   }
-  std::unordered_map<int32_t, size_t> second;
-  for (const auto& [segment, pair] : top_two) second[segment] = pair.second;
   return second;
 }
 
-/// Per object, the best IoU of a segment with it (labelled points of any object count).
-std::unordered_map<uint32_t, double> BestIou(const ViewCounts& counts) {
-  std::unordered_map<uint32_t, double> best;
-  for (const auto& [key, points] : counts.pair_points) {
-    const size_t united = counts.segment_points.at(SegmentOfKey(key)) +
-                          counts.object_points.at(ObjectOfKey(key)) - points;
-    double& value = best[ObjectOfKey(key)];
-    value = std::max(value, static_cast<double>(points) / static_cast<double>(united));
-  }
-  return best;
+size_t Total(const std::unordered_map<uint32_t, size_t>& objects) {
+  size_t total = 0;
+  for (const auto& [object, points] : objects) total += points;
+  return total;
 }
 
 }  // namespace
 
-void SegmentationQuality::AddView(std::span<const int32_t> point_segment,
-                                  std::span<const uint32_t> point_object,
+SegmentObjectPoints CountSegmentObjectPoints(std::span<const int32_t> point_segment,
+                                             std::span<const uint32_t> point_object,
+                                             size_t num_segments) {
+  SegmentObjectPoints counts;
+  counts.of_segment.resize(num_segments);
+  const size_t n = std::min(point_segment.size(), point_object.size());
+  for (size_t i = 0; i < n; ++i) {
+    const uint32_t object = point_object[i];
+    if (object == 0) continue;
+    ++counts.of_object[object];
+    const int32_t segment = point_segment[i];
+    if (segment >= 0 && static_cast<size_t>(segment) < num_segments) {
+      ++counts.of_segment[segment][object];
+    }
+  }
+  return counts;
+}
+
+std::vector<uint32_t> MajorityObjects(const SegmentObjectPoints& counts) {
+  std::vector<uint32_t> majority(counts.of_segment.size(), 0);
+  for (size_t s = 0; s < counts.of_segment.size(); ++s) {
+    size_t best = 0;
+    for (const auto& [object, points] : counts.of_segment[s]) {
+      if (points > best || (points == best && object < majority[s])) {
+        best = points;
+        majority[s] = object;
+      }
+    }
+  }
+  return majority;
+}
+
+void SegmentationQuality::AddView(const SegmentObjectPoints& counts,
                                   std::span<const uint32_t> segment_majority,
                                   const std::function<bool(uint32_t)>& scored) {
-  const ViewCounts counts = CountView(point_segment, point_object);
-  const auto leader_of = [&](int32_t segment) {
-    const auto index = static_cast<size_t>(segment);
-    return index < segment_majority.size() ? segment_majority[index] : 0u;
-  };
-  const auto scored_segment = [&](int32_t segment) {
-    const uint32_t leader = leader_of(segment);
-    return leader != 0 && scored(leader);
-  };
   ++views;
-  const auto best_iou = BestIou(counts);
-  for (const auto& [object, points] : counts.object_points) {
+  for (const auto& [object, points] : counts.of_object) {
     if (!scored(object)) continue;
     labelled_points += points;
     unsegmented_points += points;  // less its points in segments, below
     ++object_views;
-    const auto best = best_iou.find(object);
-    best_iou_sum += best == best_iou.end() ? 0.0 : best->second;
   }
-  for (const auto& [key, points] : counts.pair_points) {
-    if (!scored(ObjectOfKey(key))) continue;
-    unsegmented_points -= points;
-    if (!scored_segment(SegmentOfKey(key))) {
-      unscored_segment_points += points;
-    } else if (leader_of(SegmentOfKey(key)) != ObjectOfKey(key)) {
-      foreign_points += points;
+  std::unordered_map<uint32_t, double> best_iou;  // objects in no segment add 0
+  for (size_t s = 0; s < counts.of_segment.size(); ++s) {
+    const auto& objects = counts.of_segment[s];
+    if (objects.empty()) continue;
+    const uint32_t leader = s < segment_majority.size() ? segment_majority[s] : 0;
+    const bool scored_segment = leader != 0 && scored(leader);
+    const size_t total = Total(objects);
+    if (scored_segment) {
+      ++segments;
+      if (static_cast<double>(SecondLargest(objects)) >
+          kMixedSegmentShare * static_cast<double>(total)) {
+        ++mixed_segments;
+      }
+    }
+    for (const auto& [object, points] : objects) {
+      if (!scored(object)) continue;
+      unsegmented_points -= points;
+      if (!scored_segment) {
+        unscored_segment_points += points;
+      } else if (object != leader) {
+        foreign_points += points;
+      }
+      const size_t united = total + counts.of_object.at(object) - points;
+      double& best = best_iou[object];
+      best = std::max(best, static_cast<double>(points) / static_cast<double>(united));
     }
   }
-  const auto second = SecondObjectPoints(counts);
-  for (const auto& [segment, points] : counts.segment_points) {
-    if (!scored_segment(segment)) continue;
-    ++segments;
-    const double second_share =
-        static_cast<double>(second.at(segment)) / static_cast<double>(points);
-    if (second_share > kMixedSegmentShare) ++mixed_segments;
-  }
+  for (const auto& [object, iou] : best_iou) best_iou_sum += iou;
 }
 
 void SegmentationQuality::Add(const SegmentationQuality& other) {

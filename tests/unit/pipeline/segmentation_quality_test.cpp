@@ -18,9 +18,21 @@ const std::vector<uint32_t> kMajority = {5, 7, 0, 9};
 
 bool Scored(uint32_t id) { return id == 3 || id == 5 || id == 7; }
 
+SegmentObjectPoints ViewCounts() { return CountSegmentObjectPoints(kSegments, kObjects, 4); }
+
+TEST(SegmentationQualityTest, MajorityObjectIsTheLargestAndOfEqualsTheSmallerId) {
+  EXPECT_EQ(MajorityObjects(ViewCounts()), kMajority);
+  // Segment 0: two points each of objects 8 and 4; segment 1: none; segment 2 (id 5) past the
+  // segment count counts for no segment.
+  const auto tie = CountSegmentObjectPoints(std::vector<int32_t>{0, 0, 0, 0, 5},
+                                            std::vector<uint32_t>{8, 4, 8, 4, 9}, 2);
+  EXPECT_EQ(MajorityObjects(tie), (std::vector<uint32_t>{4, 0}));
+  EXPECT_EQ(tie.of_object.at(9), 1u);
+}
+
 TEST(SegmentationQualityTest, CountsPointsSegmentsAndBestOverlapOfOneView) {
   SegmentationQuality quality;
-  quality.AddView(kSegments, kObjects, kMajority, Scored);
+  quality.AddView(ViewCounts(), kMajority, Scored);
   EXPECT_EQ(quality.views, 1u);
   EXPECT_EQ(quality.labelled_points, 9u);  // objects 5 and 7 only
   EXPECT_EQ(quality.unsegmented_points, 2u);
@@ -42,10 +54,10 @@ TEST(SegmentationQualityTest, CountsPointsSegmentsAndBestOverlapOfOneView) {
 
 TEST(SegmentationQualityTest, AddSumsViews) {
   SegmentationQuality one, two;
-  one.AddView(kSegments, kObjects, kMajority, Scored);
-  two.AddView(kSegments, kObjects, kMajority, Scored);
-  two.AddView(std::vector<int32_t>{0, 0}, std::vector<uint32_t>{3, 3}, std::vector<uint32_t>{3},
-              Scored);
+  one.AddView(ViewCounts(), kMajority, Scored);
+  two.AddView(ViewCounts(), kMajority, Scored);
+  two.AddView(CountSegmentObjectPoints(std::vector<int32_t>{0, 0}, std::vector<uint32_t>{3, 3}, 1),
+              std::vector<uint32_t>{3}, Scored);
   one.Add(two);
   EXPECT_EQ(one.views, 3u);
   EXPECT_EQ(one.labelled_points, 20u);
@@ -60,8 +72,9 @@ TEST(SegmentationQualityTest, AddSumsViews) {
 
 TEST(SegmentationQualityTest, NothingLabelledGivesZeroesNotNaN) {
   SegmentationQuality quality;
-  quality.AddView(std::vector<int32_t>{0, 1}, std::vector<uint32_t>{0, 0},
-                  std::vector<uint32_t>{0, 0}, Scored);
+  quality.AddView(
+      CountSegmentObjectPoints(std::vector<int32_t>{0, 1}, std::vector<uint32_t>{0, 0}, 2),
+      std::vector<uint32_t>{0, 0}, Scored);
   EXPECT_EQ(quality.labelled_points, 0u);
   EXPECT_EQ(FormatSegmentationQuality(quality),
             "Segmentation: 0 scored segments in 1 views; of the scored objects' points 0.0 % "
