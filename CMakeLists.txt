@@ -34,6 +34,17 @@ find_package(PCL 1.12 REQUIRED COMPONENTS common kdtree search features segmenta
 # Paths the command line and tests fall back on when none is given.
 set(AFFMAP_SOURCE_DIR ${CMAKE_SOURCE_DIR})
 
+# affmap_read_model_json(path var): the text of a committed model file in var ("" when the file
+# is absent), re-configuring when it changes; the file is then compiled in as a string.
+function(affmap_read_model_json path var)
+  set(text "")
+  if(EXISTS ${path})
+    file(READ ${path} text)
+    set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${path})
+  endif()
+  set(${var} "${text}" PARENT_SCOPE)
+endfunction()
+
 add_subdirectory(server)
 add_subdirectory(plugins)
 # The dashboard (web/), bundled with esbuild into build/web, where affmapd looks by default.

@@ -16,6 +16,7 @@
 #include <stdexcept>
 
 #include "feature_plugin.h"
+#include "grouping_model.h"
 #include "object_hypotheses.h"
 
 namespace affmap::plugins {
@@ -28,21 +29,6 @@ constexpr const char* kRuleNames[] = {"pushable_forward", "pushable_backward", "
 // forward, backward, left, right in the label order.
 constexpr int kPushEvidenceOfLabel[] = {0, 2, 1, 3};
 
-ProfileLimits LimitsFromJson(const char* text) {
-  ProfileLimits limits;
-  if (text == nullptr) return limits;
-  const auto j = nlohmann::json::parse(text);
-  limits.block_clearance_m = j.value("block_clearance", limits.block_clearance_m);
-  limits.lift_clearance_m = j.value("lift_clearance", limits.lift_clearance_m);
-  limits.lift_max_footprint_m = j.value("lift_max_footprint", limits.lift_max_footprint_m);
-  limits.lift_max_height_m = j.value("lift_max_height", limits.lift_max_height_m);
-  limits.grip_max_width_m = j.value("grip_max_width", limits.grip_max_width_m);
-  limits.reach_min_z_m = j.value("reach_min_z", limits.reach_min_z_m);
-  limits.reach_max_z_m = j.value("reach_max_z", limits.reach_max_z_m);
-  limits.support_tolerance_m = j.value("support_tolerance", limits.support_tolerance_m);
-  return limits;
-}
-
 class ContextFeatures {
  public:
   explicit ContextFeatures(const std::string& config_json) {
@@ -54,6 +40,17 @@ class ContextFeatures {
     config_.threads = j.value("threads", config_.threads);
     if (config_.threads < 1 || config_.threads > 16) {
       throw std::invalid_argument("threads must be in [1, 16]");
+    }
+    const std::string grouping = j.value("grouping", std::string("learned"));
+    if (grouping == "learned") {
+      std::string error;
+      config_.grouping_model = GroupingModel::Embedded(&error);
+      if (config_.grouping_model == nullptr) {
+        throw std::invalid_argument("grouping \"learned\": " + error);
+      }
+    } else if (grouping != "rules") {
+      throw std::invalid_argument("grouping must be \"learned\" or \"rules\", not \"" + grouping +
+                                  "\"");
     }
     names_ = {"role_floor",      "role_wall",       "object_log_segments", "object_log_cells",
               "object_z_min",    "object_z_max",    "object_height",       "footprint_long",
@@ -72,7 +69,7 @@ class ContextFeatures {
   void Compute(const affmap_segmented_view& view, float* out) const {
     const auto stats = ComputeSegmentStats(view);
     const ViewHypotheses hypotheses =
-        BuildHypotheses(view, stats, LimitsFromJson(view.robot_profile_json), config_);
+        BuildHypotheses(view, stats, ProfileLimitsFromJson(view.robot_profile_json), config_);
     for (size_t s = 0; s < view.num_segments; ++s) {
       WriteRow(hypotheses, s, out + s * names_.size());
     }

@@ -4,11 +4,16 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <nlohmann/json.hpp>
 #include <numeric>
 #include <set>
+#include <span>
 #include <unordered_map>
 
+#include "grouping_model.h"
 #include "sdk/parallel.h"
+#include "segment_pairs.h"
+#include "segment_relations.h"
 #include "voxel_index.h"
 
 namespace affmap::plugins {
@@ -254,90 +259,6 @@ std::vector<std::pair<uint32_t, uint32_t>> AdjacentPairs(const OccupancyGrid& gr
   return pairs.TakeSorted();
 }
 
-/// True when b stands entirely above a: b starts at a's top (within tolerance) and rises over
-/// it. Over a horizontal surface the rise is measured from the surface's plane (its centroid
-/// height), so that thin things lying on it (a book, a lid) count as above it.
-bool StandsAbove(const SegmentStats& a, const SegmentStats& b, float tolerance,
-                 float surface_step_m) {
-  if (b.min.z() < a.max.z() - tolerance) return false;
-  if (b.max.z() > a.max.z() + tolerance) return true;
-  return a.horizontal() && b.centroid.z() > a.centroid.z() + surface_step_m;
-}
-
-/// +1 when b stands entirely above a, -1 when a stands entirely above b, 0 otherwise. Two
-/// horizontal surfaces whose heights differ by more than surface_step_m are stacked (a book on a
-/// table, a table top over a box under it), however thin the upper one.
-int StackOrder(const SegmentStats& a, const SegmentStats& b, float tolerance,
-               float surface_step_m) {
-  if (a.horizontal() && b.horizontal()) {
-    const float step_m = b.centroid.z() - a.centroid.z();
-    if (std::abs(step_m) > surface_step_m) return step_m > 0 ? 1 : -1;
-  }
-  if (StandsAbove(a, b, tolerance, surface_step_m)) return 1;
-  if (StandsAbove(b, a, tolerance, surface_step_m)) return -1;
-  return 0;
-}
-
-/// True when a non-horizontal segment passes through the plane of a horizontal one: it stands
-/// beside that surface (a chair back at a table edge, a tall box next to a table), it is not a
-/// part of it.
-bool PassesThroughSurface(const SegmentStats& surface, const SegmentStats& other, float tolerance) {
-  if (!surface.horizontal() || other.horizontal()) return false;
-  const float plane_z = surface.centroid.z();
-  return other.min.z() < plane_z - tolerance && other.max.z() > plane_z + tolerance;
-}
-
-/// True for a piece of a bar: linear, at most max_width_m across, its long axis vertical (within
-/// acos(0.8)) when vertical is set, horizontal (within asin(0.3)) otherwise.
-bool IsBarPiece(const SegmentStats& s, float max_width_m, bool vertical) {
-  const float l0 = std::max(s.eigenvalues(0), 1e-9f);
-  const float axis_z = std::abs(s.eigenvectors.col(0).z());
-  const bool linear =
-      (s.eigenvalues(0) - s.eigenvalues(1)) / l0 > 0.6f && s.width_m() <= max_width_m;
-  return linear && (vertical ? axis_z > 0.8f : axis_z < 0.3f);
-}
-
-/// A thin vertical part (a leg, a post) whose top ends just under a horizontal surface and
-/// whose position lies within that surface's extent: the surface's top hides the leg's upper
-/// end, so the two are rarely adjacent in the data, yet they are one object.
-bool IsLegUnder(const SegmentStats& leg, const SegmentStats& surface) {
-  if (!surface.horizontal() || leg.horizontal() || !IsBarPiece(leg, 0.12f, true)) return false;
-  // A leg reaches down through the lower half of the surface's height, towards the floor: a
-  // chair's back post under a table's edge starts at the seat, higher up.
-  const float lowest_z_m = std::min(surface.min.z() - 0.1f, 0.5f * surface.min.z());
-  const bool just_under = leg.max.z() <= surface.max.z() &&
-                          leg.max.z() >= surface.min.z() - 0.12f && leg.min.z() < lowest_z_m;
-  const float margin = 0.05f;
-  const bool inside =
-      leg.centroid.x() > surface.min.x() - margin && leg.centroid.x() < surface.max.x() + margin &&
-      leg.centroid.y() > surface.min.y() - margin && leg.centroid.y() < surface.max.y() + margin;
-  return just_under && inside;
-}
-
-/// True when a vertical bar stands on the rim of a horizontal surface and rises over it: a
-/// backrest's post on a seat. Something standing on a surface stands inside it, rarely at its
-/// rim. The rim is the outer quarter of the surface's half-width (from its covariance).
-bool IsPostOnRim(const SegmentStats& surface, const SegmentStats& post, float max_width_m) {
-  if (!surface.horizontal() || !IsBarPiece(post, max_width_m, true)) return false;
-  if (post.max.z() < surface.max.z() + 0.1f) return false;
-  const float half_short_m = std::sqrt(3.f * std::max(surface.eigenvalues(1), 0.f));
-  const float half_long_m = std::sqrt(3.f * std::max(surface.eigenvalues(0), 0.f));
-  const float from_centre_m = (post.centroid.head<2>() - surface.centroid.head<2>()).norm();
-  return from_centre_m >= 0.75f * half_short_m && from_centre_m <= 1.42f * half_long_m + 0.05f;
-}
-
-/// True when a horizontal bar lies on a vertical one: a backrest's top bar on its posts.
-bool IsCrossbarOnPost(const SegmentStats& post, const SegmentStats& bar, float max_width_m) {
-  return IsBarPiece(post, max_width_m, true) && IsBarPiece(bar, max_width_m, false);
-}
-
-/// A contact where the upper segment rests on the lower one, rather than being its top.
-/// A horizontal surface over vertical ones is a top on legs or sides; anything else over a
-/// horizontal surface, or a vertical part over another, stands on it.
-bool IsSupportContact(const SegmentStats& lower, const SegmentStats& upper) {
-  return !upper.horizontal() || lower.horizontal();
-}
-
 struct Footprint {
   float long_m = 0, short_m = 0;
 };
@@ -389,7 +310,29 @@ class HypothesisBuilder {
         limits_(limits),
         config_(config),
         voxels_(VoxeliseSegments(view, config.voxel_m)),
-        grid_(voxels_) {}
+        grid_(voxels_),
+        mean_rgb_(SegmentMeanColours(view)) {}
+
+  /// The learned grouping's training rows: the nearby movable pairs whose segments both have an
+  /// object (segment_object_id > 0), and whether it is the same one.
+  GroupingPairRows TrainingPairs(const std::vector<uint32_t>& segment_object_id) {
+    out_.roles.resize(stats_.size());
+    for (size_t s = 0; s < stats_.size(); ++s) out_.roles[s] = RoleOf(stats_[s], config_);
+    std::vector<std::pair<uint32_t, uint32_t>> support;
+    const auto adjacent = AdjacentPairs(grid_, stats_.size());
+    UnionFind rules = RuleComponents(adjacent, support);
+    const auto [pairs, rows] = PairRows(rules, adjacent, config_.pair_max_gap_m);
+    GroupingPairRows out;
+    std::vector<Eigen::Index> kept;
+    for (size_t i = 0; i < pairs.size(); ++i) {
+      const uint32_t a = segment_object_id[pairs[i].a], b = segment_object_id[pairs[i].b];
+      if (a == 0 || b == 0) continue;
+      kept.push_back(static_cast<Eigen::Index>(i));
+      out.same_object.push_back(a == b ? 1 : 0);
+    }
+    out.features = rows(kept, Eigen::all);
+    return out;
+  }
 
   ViewHypotheses Build() {
     out_.roles.resize(stats_.size());
@@ -425,10 +368,12 @@ class HypothesisBuilder {
     }
   }
 
-  void GroupSegments() {
+  /// The rule-based grouping: joins adjacent movable segments the rules take for parts of one
+  /// object, and lists as (lower, upper) in support the contacts where one rests on the other.
+  UnionFind RuleComponents(std::span<const std::pair<uint32_t, uint32_t>> adjacent,
+                           std::vector<std::pair<uint32_t, uint32_t>>& support) const {
     UnionFind components(stats_.size());
-    std::vector<std::pair<uint32_t, uint32_t>> support;  // (lower, upper)
-    for (auto [a, b] : AdjacentPairs(grid_, stats_.size())) {
+    for (auto [a, b] : adjacent) {
       if (!Movable(a) || !Movable(b)) continue;
       const float tolerance = config_.stack_tolerance_m;
       if (PassesThroughSurface(stats_[a], stats_[b], tolerance) ||
@@ -453,6 +398,51 @@ class HypothesisBuilder {
       }
     }
     JoinLegsToSurfaces(components);
+    return components;
+  }
+
+  /// The nearby movable pairs (bounding boxes at most max_gap_m apart) and their features.
+  std::pair<std::vector<SegmentPair>, Eigen::MatrixXf> PairRows(
+      UnionFind& rules, std::span<const std::pair<uint32_t, uint32_t>> adjacent,
+      float max_gap_m) const {
+    std::vector<bool> movable(stats_.size());
+    for (uint32_t s = 0; s < stats_.size(); ++s) movable[s] = Movable(s);
+    std::vector<SegmentPair> pairs = NearbyPairs(stats_, movable, max_gap_m);
+    const PairContext context{stats_, mean_rgb_, config_.stack_tolerance_m, config_.surface_step_m,
+                              limits_.grip_max_width_m};
+    using RowMajor = Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+    RowMajor rows(static_cast<Eigen::Index>(pairs.size()),
+                  static_cast<Eigen::Index>(PairFeatureNames().size()));
+    for (size_t i = 0; i < pairs.size(); ++i) {
+      const auto key = std::pair(pairs[i].a, pairs[i].b);
+      const bool touching = std::binary_search(adjacent.begin(), adjacent.end(), key);
+      const bool joined = rules.Find(pairs[i].a) == rules.Find(pairs[i].b);
+      PairFeatures(context, pairs[i], touching, joined,
+                   rows.row(static_cast<Eigen::Index>(i)).data());
+    }
+    return {std::move(pairs), Eigen::MatrixXf(rows)};
+  }
+
+  /// The learned grouping: average linkage on the model's probabilities of the nearby pairs.
+  UnionFind LearnedComponents(UnionFind& rules,
+                              std::span<const std::pair<uint32_t, uint32_t>> adjacent) const {
+    const GroupingModel& model = *config_.grouping_model;
+    const auto [pairs, rows] = PairRows(rules, adjacent, model.max_gap_m());
+    UnionFind learned(stats_.size());
+    if (pairs.empty()) return learned;
+    const Eigen::VectorXf probabilities = model.Predict(rows);
+    const std::vector<int> cluster = AverageLinkage(
+        stats_.size(), pairs, std::span<const float>(probabilities.data(), pairs.size()),
+        model.link_threshold());
+    for (uint32_t s = 0; s < stats_.size(); ++s) learned.Join(static_cast<int>(s), cluster[s]);
+    return learned;
+  }
+
+  void GroupSegments() {
+    std::vector<std::pair<uint32_t, uint32_t>> support;  // (lower, upper)
+    const auto adjacent = AdjacentPairs(grid_, stats_.size());
+    UnionFind components = RuleComponents(adjacent, support);
+    if (config_.grouping_model != nullptr) components = LearnedComponents(components, adjacent);
     std::unordered_map<int, int> object_of_root;
     out_.segment_object.assign(stats_.size(), -1);
     for (uint32_t s = 0; s < stats_.size(); ++s) {
@@ -689,6 +679,7 @@ class HypothesisBuilder {
   HypothesisConfig config_;
   std::vector<SegmentVoxel> voxels_;
   OccupancyGrid grid_;
+  std::vector<Eigen::Vector3f> mean_rgb_;  ///< per segment, 0..255; empty without colour
   ViewHypotheses out_;
   std::vector<std::set<int>> supporters_, load_;
   std::vector<std::vector<uint32_t>> object_cells_;  ///< run indices of each object's cells
@@ -697,10 +688,32 @@ class HypothesisBuilder {
 
 }  // namespace
 
+ProfileLimits ProfileLimitsFromJson(const char* text) {
+  ProfileLimits limits;
+  if (text == nullptr) return limits;
+  const auto j = nlohmann::json::parse(text);
+  limits.block_clearance_m = j.value("block_clearance", limits.block_clearance_m);
+  limits.lift_clearance_m = j.value("lift_clearance", limits.lift_clearance_m);
+  limits.lift_max_footprint_m = j.value("lift_max_footprint", limits.lift_max_footprint_m);
+  limits.lift_max_height_m = j.value("lift_max_height", limits.lift_max_height_m);
+  limits.grip_max_width_m = j.value("grip_max_width", limits.grip_max_width_m);
+  limits.reach_min_z_m = j.value("reach_min_z", limits.reach_min_z_m);
+  limits.reach_max_z_m = j.value("reach_max_z", limits.reach_max_z_m);
+  limits.support_tolerance_m = j.value("support_tolerance", limits.support_tolerance_m);
+  return limits;
+}
+
 ViewHypotheses BuildHypotheses(const affmap_segmented_view& view,
                                const std::vector<SegmentStats>& stats, const ProfileLimits& limits,
                                const HypothesisConfig& config) {
   return HypothesisBuilder(view, stats, limits, config).Build();
+}
+
+GroupingPairRows BuildGroupingPairRows(const affmap_segmented_view& view,
+                                       const std::vector<SegmentStats>& stats,
+                                       const ProfileLimits& limits, const HypothesisConfig& config,
+                                       const std::vector<uint32_t>& segment_object_id) {
+  return HypothesisBuilder(view, stats, limits, config).TrainingPairs(segment_object_id);
 }
 
 }  // namespace affmap::plugins

@@ -11,6 +11,8 @@
 
 namespace affmap::plugins {
 
+class GroupingModel;
+
 /// What a segment is taken to be before grouping.
 enum class SegmentRole { kFloor, kWall, kMovable };
 
@@ -26,6 +28,10 @@ struct ProfileLimits {
   float support_tolerance_m = 0.02f;
 };
 
+/// The limits of a robot profile's JSON (the spec's key names); the defaults for null or
+/// missing keys. Throws on text that is not JSON.
+ProfileLimits ProfileLimitsFromJson(const char* text);
+
 /// Tuning of the grouping; lengths in metres.
 struct HypothesisConfig {
   float voxel_m = 0.02f;           ///< occupancy grid resolution
@@ -39,6 +45,10 @@ struct HypothesisConfig {
   float footprint_trim_fraction = 0.03f;  ///< share of cells cut at each end of a footprint axis
   float above_search_m = 0.30f;           ///< how far above the top a push sweep also looks
   int threads = 2;                        ///< threads measuring the objects' evidence
+  /// The learned grouping's model (average linkage on its pair probabilities over the rules'
+  /// grouping); nullptr groups by the rules alone.
+  const GroupingModel* grouping_model = nullptr;
+  float pair_max_gap_m = 0.25f;  ///< training pairs: bounding boxes at most this far apart
 };
 
 /// One object hypothesis and its evidence.
@@ -65,9 +75,22 @@ struct ViewHypotheses {
   std::vector<ObjectHypothesis> objects;
 };
 
+/// Training rows of the learned grouping from one labelled view.
+struct GroupingPairRows {
+  Eigen::MatrixXf features;          ///< one row per pair, PairFeatureNames() columns
+  std::vector<uint8_t> same_object;  ///< 1 when both segments' majority object is one object
+};
+
 /// Groups the segments of a view into objects and measures their evidence.
 ViewHypotheses BuildHypotheses(const affmap_segmented_view& view,
                                const std::vector<SegmentStats>& stats, const ProfileLimits& limits,
                                const HypothesisConfig& config);
+
+/// The learned grouping's rows for every nearby movable pair of a labelled view whose two
+/// segments both have an object (segment_object_id: each segment's majority object, 0 for none).
+GroupingPairRows BuildGroupingPairRows(const affmap_segmented_view& view,
+                                       const std::vector<SegmentStats>& stats,
+                                       const ProfileLimits& limits, const HypothesisConfig& config,
+                                       const std::vector<uint32_t>& segment_object_id);
 
 }  // namespace affmap::plugins

@@ -1,11 +1,7 @@
 # The default model (models/default-model.json) is compiled in, so that a fresh clone needs no
 # model file and the server has an embedded default.
 set(AFFMAP_DEFAULT_MODEL ${CMAKE_SOURCE_DIR}/models/default-model.json)
-set(AFFMAP_DEFAULT_MODEL_JSON "")
-if(EXISTS ${AFFMAP_DEFAULT_MODEL})
-  file(READ ${AFFMAP_DEFAULT_MODEL} AFFMAP_DEFAULT_MODEL_JSON)
-  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${AFFMAP_DEFAULT_MODEL})
-endif()
+affmap_read_model_json(${AFFMAP_DEFAULT_MODEL} AFFMAP_DEFAULT_MODEL_JSON)
 configure_file(embedded_model.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/embedded_model.cpp @ONLY)
 
 add_library(affmap_pipeline STATIC
@@ -14,6 +10,7 @@ add_library(affmap_pipeline STATIC
   labelled_rows.cpp
   model_evaluation.cpp
   segmentation_quality.cpp
+  grouping_rows.cpp
   pipeline_config_json.cpp
   scene_prediction.cpp
   view_pipeline.cpp
@@ -21,4 +18,4 @@ add_library(affmap_pipeline STATIC
 )
 target_link_libraries(affmap_pipeline
   PUBLIC affmap_core affmap_sdk affmap_segmentation affmap_cloud_io affmap_learning affmap_grouping
-  PRIVATE features_paper features_color features_context)
+  PRIVATE features_paper features_color features_context affmap_plugin_geometry)

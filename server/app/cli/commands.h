@@ -15,6 +15,8 @@ int RunSynth(const Args& args);
 int RunInfo(const Args& args);
 /// `affmap train --scenes DIR... --out MODEL [--folds K]`.
 int RunTrain(const Args& args);
+/// `affmap train-grouping --scenes DIR... --out FILE`: the learned grouping's pair model.
+int RunTrainGrouping(const Args& args);
 /// `affmap eval --scenes DIR... --model MODEL`.
 int RunEval(const Args& args);
 /// `affmap predict --scene DIR [--model MODEL] --out FILE`.

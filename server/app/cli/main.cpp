@@ -13,9 +13,13 @@ using Command = int (*)(const affmap::cli::Args&);
 
 const std::map<std::string, Command>& Commands() {
   static const std::map<std::string, Command> commands = {
-      {"synth", &affmap::cli::RunSynth},     {"info", &affmap::cli::RunInfo},
-      {"train", &affmap::cli::RunTrain},     {"eval", &affmap::cli::RunEval},
-      {"predict", &affmap::cli::RunPredict}, {"demo", &affmap::cli::RunDemo},
+      {"synth", &affmap::cli::RunSynth},
+      {"info", &affmap::cli::RunInfo},
+      {"train", &affmap::cli::RunTrain},
+      {"eval", &affmap::cli::RunEval},
+      {"predict", &affmap::cli::RunPredict},
+      {"demo", &affmap::cli::RunDemo},
+      {"train-grouping", &affmap::cli::RunTrainGrouping},
   };
   return commands;
 }
@@ -25,6 +29,7 @@ int PrintUsage(FILE* out) {
                "affmap %s: affordance maps from depth scans\n\n"
                "  affmap synth   --out DIR --seeds A-B [--views N]\n"
                "  affmap train   --scenes DIR... --out MODEL [--folds K]\n"
+               "  affmap train-grouping --scenes DIR... --out FILE\n"
                "  affmap eval    --scenes DIR... [--model MODEL]\n"
                "  affmap predict --scene DIR [--model MODEL] --out FILE\n"
                "  affmap info    FILE...\n"
