@@ -103,12 +103,15 @@ Model TrainModel(const Eigen::MatrixXf& features, const TargetMatrix& targets,
 
 Eigen::MatrixXf PredictProbabilities(const Model& model, const Eigen::MatrixXf& features) {
   Eigen::MatrixXf probabilities(features.rows(), static_cast<Eigen::Index>(model.labels.size()));
+  // One column per row: the trees then read each row's features from one cache line or two
+  // instead of one per feature.
+  const Eigen::MatrixXf by_row = features.transpose();
   for (size_t label = 0; label < model.labels.size(); ++label) {
     const LabelEnsemble& ensemble = model.labels[label];
     for (Eigen::Index row = 0; row < features.rows(); ++row) {
       double score = ensemble.base_score;
       for (const RegressionTree& tree : ensemble.trees) {
-        score += tree.Evaluate(RowStart(features, row), features.rows());
+        score += tree.Evaluate(by_row.col(row).data(), 1);
       }
       probabilities(row, static_cast<Eigen::Index>(label)) = static_cast<float>(Sigmoid(score));
     }

@@ -12,6 +12,7 @@
 // right; part_min_width, part_log_thin; and rule_<label>: the spec's six rules applied to this
 // evidence (0/1).
 #include <cmath>
+#include <fstream>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 
@@ -43,11 +44,7 @@ class ContextFeatures {
     }
     const std::string grouping = j.value("grouping", std::string("learned"));
     if (grouping == "learned") {
-      std::string error;
-      config_.grouping_model = GroupingModel::Embedded(&error);
-      if (config_.grouping_model == nullptr) {
-        throw std::invalid_argument("grouping \"learned\": " + error);
-      }
+      config_.grouping_model = LoadGroupingModel(j.value("grouping_model_file", std::string()));
     } else if (grouping != "rules") {
       throw std::invalid_argument("grouping must be \"learned\" or \"rules\", not \"" + grouping +
                                   "\"");
@@ -63,6 +60,9 @@ class ContextFeatures {
     names_.push_back("part_log_thin");
     for (const char* r : kRuleNames) names_.push_back(std::string("rule_") + r);
   }
+
+  ContextFeatures(const ContextFeatures&) = delete;  // config_ points into own_grouping_model_
+  ContextFeatures& operator=(const ContextFeatures&) = delete;
 
   const std::vector<std::string>& names() const { return names_; }
 
@@ -104,7 +104,27 @@ class ContextFeatures {
     std::copy(values.begin(), values.end(), row);
   }
 
+  /// The embedded grouping model, or the one in path (a file `affmap train-grouping` wrote).
+  const GroupingModel* LoadGroupingModel(const std::string& path) {
+    std::string error;
+    if (path.empty()) {
+      const GroupingModel* embedded = GroupingModel::Embedded(&error);
+      if (embedded == nullptr) throw std::invalid_argument("grouping \"learned\": " + error);
+      return embedded;
+    }
+    std::ifstream in(path);
+    const auto file = nlohmann::json::parse(in, nullptr, /*allow_exceptions=*/false);
+    if (!in.is_open() || file.is_discarded()) {
+      throw std::invalid_argument("grouping_model_file " + path + " cannot be read as JSON");
+    }
+    if (!own_grouping_model_.Load(file, &error)) {
+      throw std::invalid_argument("grouping_model_file " + path + ": " + error);
+    }
+    return &own_grouping_model_;
+  }
+
   HypothesisConfig config_;
+  GroupingModel own_grouping_model_;
   std::vector<std::string> names_;
 };
 

@@ -53,12 +53,12 @@ TEST_P(AccuracyFloorTest, DefaultModelStaysAboveTheMeasuredFigures) {
   EXPECT_GE(table->average_weighted.recall, floor.min_weighted_recall) << shown.str();
 }
 
-// Measured (README, Accuracy): synthetic-office 77.2 / 76.0 positive, 91.8 / 91.3 weighted;
-// mosd-affordance 82.9 / 87.5 positive, 73.6 / 74.6 weighted.
+// Measured (README, Accuracy): synthetic-office 77.3 / 77.2 positive, 92.2 / 91.9 weighted;
+// mosd-affordance 85.3 / 92.7 positive, 79.7 / 80.8 weighted.
 INSTANTIATE_TEST_SUITE_P(
     SharedData, AccuracyFloorTest,
-    ::testing::Values(AccuracyFloor{"synthetic-office", 0.75, 0.74, 0.90, 0.90},
-                      AccuracyFloor{"mosd-affordance", 0.81, 0.85, 0.72, 0.73}),
+    ::testing::Values(AccuracyFloor{"synthetic-office", 0.76, 0.76, 0.91, 0.90},
+                      AccuracyFloor{"mosd-affordance", 0.84, 0.91, 0.78, 0.79}),
     [](const ::testing::TestParamInfo<AccuracyFloor>& info) {
       return info.param.data_set[0] == 's' ? std::string("synthetic_office")
                                            : std::string("mosd_affordance");
