@@ -103,8 +103,8 @@ Model TrainModel(const Eigen::MatrixXf& features, const TargetMatrix& targets,
 
 Eigen::MatrixXf PredictProbabilities(const Model& model, const Eigen::MatrixXf& features) {
   Eigen::MatrixXf probabilities(features.rows(), static_cast<Eigen::Index>(model.labels.size()));
-  // One column per row: the trees then read each row's features from one cache line or two
-  // instead of one per feature.
+  // One column per row: the trees then read each row's features from a few neighbouring cache
+  // lines instead of one line per feature.
   const Eigen::MatrixXf by_row = features.transpose();
   for (size_t label = 0; label < model.labels.size(); ++label) {
     const LabelEnsemble& ensemble = model.labels[label];

@@ -1,5 +1,6 @@
 # The grouping model (models/grouping-model.json, written by `affmap train-grouping`) is compiled
-# in; a build without it serves only `"grouping": "rules"`.
+# in. A build without it refuses the default `"grouping": "learned"` (naming the missing model);
+# `"grouping": "rules"` still works.
 set(AFFMAP_GROUPING_MODEL ${CMAKE_SOURCE_DIR}/models/grouping-model.json)
 affmap_read_model_json(${AFFMAP_GROUPING_MODEL} AFFMAP_GROUPING_MODEL_JSON)
 configure_file(embedded_grouping_model.cpp.in

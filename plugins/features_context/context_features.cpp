@@ -11,6 +11,10 @@
 // voxel means; clearance + voxel when free), push_log_hits_above_<dir> for front, left, back,
 // right; part_min_width, part_log_thin; and rule_<label>: the spec's six rules applied to this
 // evidence (0/1).
+// Config keys: voxel_m, threads (HypothesisConfigFromJson); "grouping": "learned" (the default:
+// the rules' hypotheses refined by the pair model, see segment_pairs.h) or "rules"; and
+// "grouping_model_file": a model `affmap train-grouping` wrote, instead of the compiled-in one
+// (a relative path is taken from the working directory).
 #include <cmath>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -34,14 +38,7 @@ class ContextFeatures {
  public:
   explicit ContextFeatures(const std::string& config_json) {
     const auto j = nlohmann::json::parse(config_json);
-    config_.voxel_m = j.value("voxel_m", config_.voxel_m);
-    if (!(config_.voxel_m >= 0.005f && config_.voxel_m <= 0.2f)) {
-      throw std::invalid_argument("voxel_m must be in [0.005, 0.2]");
-    }
-    config_.threads = j.value("threads", config_.threads);
-    if (config_.threads < 1 || config_.threads > 16) {
-      throw std::invalid_argument("threads must be in [1, 16]");
-    }
+    config_ = HypothesisConfigFromJson(j);
     const std::string grouping = j.value("grouping", std::string("learned"));
     if (grouping == "learned") {
       config_.grouping_model = LoadGroupingModel(j.value("grouping_model_file", std::string()));

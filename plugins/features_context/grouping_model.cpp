@@ -20,10 +20,14 @@ bool Refuse(std::string* error, const std::string& message) {
 }  // namespace
 
 bool GroupingModel::Load(const nlohmann::json& file, std::string* error) {
-  if (!file.is_object() || file.value("format", "") != kGroupingModelFormat) {
+  const auto format = file.is_object() ? file.find("format") : file.end();
+  if (!file.is_object() || format == file.end() || *format != kGroupingModelFormat) {
     return Refuse(error, std::string("\"format\" is not \"") + kGroupingModelFormat + "\"");
   }
-  if (file.value("format_version", 0) != 1) return Refuse(error, "format_version must be 1");
+  const auto version = file.find("format_version");
+  if (version == file.end() || !version->is_number_integer() || *version != 1) {
+    return Refuse(error, "format_version must be 1");
+  }
   if (!file.contains("feature_names") || file["feature_names"] != PairFeatureNames()) {
     return Refuse(error, "trained on other pair features than this build computes");
   }

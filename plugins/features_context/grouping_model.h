@@ -13,12 +13,15 @@ namespace affmap::plugins {
 
 /// The "format" value of a grouping model file.
 inline constexpr const char* kGroupingModelFormat = "affmap-grouping-model";
+/// The link threshold `affmap train-grouping` writes: clusters merge while the mean probability
+/// of their pairs is at least this (chosen on generated scenes and synthetic-office, README).
+inline constexpr float kDefaultLinkThreshold = 0.3f;
 
 /// A loaded grouping model.
 class GroupingModel {
  public:
   /// Reads a model file's JSON; false with a message when it is not one or was trained on
-  /// other pair features.
+  /// other pair features (this model is then unchanged). Never throws.
   bool Load(const nlohmann::json& file, std::string* error);
   /// The model compiled in (models/grouping-model.json); nullptr, and why in *error, when the
   /// build has none or it does not load.
@@ -33,8 +36,8 @@ class GroupingModel {
 
  private:
   gbt::Model trees_;
-  float link_threshold_ = 0.3f;
-  float max_gap_m_ = 0.25f;
+  float link_threshold_ = kDefaultLinkThreshold;
+  float max_gap_m_ = 0.f;
 };
 
 /// The JSON of a grouping model file around trained trees.

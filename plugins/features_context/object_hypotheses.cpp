@@ -8,6 +8,7 @@
 #include <numeric>
 #include <set>
 #include <span>
+#include <stdexcept>
 #include <unordered_map>
 
 #include "grouping_model.h"
@@ -316,6 +317,9 @@ class HypothesisBuilder {
   /// The learned grouping's training rows: the nearby movable pairs whose segments both have an
   /// object (segment_object_id > 0), and whether it is the same one.
   GroupingPairRows TrainingPairs(const std::vector<uint32_t>& segment_object_id) {
+    if (segment_object_id.size() != stats_.size()) {
+      throw std::invalid_argument("one object id per segment expected");
+    }
     out_.roles.resize(stats_.size());
     for (size_t s = 0; s < stats_.size(); ++s) out_.roles[s] = RoleOf(stats_[s], config_);
     std::vector<std::pair<uint32_t, uint32_t>> support;
@@ -701,6 +705,25 @@ ProfileLimits ProfileLimitsFromJson(const char* text) {
   limits.reach_max_z_m = j.value("reach_max_z", limits.reach_max_z_m);
   limits.support_tolerance_m = j.value("support_tolerance", limits.support_tolerance_m);
   return limits;
+}
+
+HypothesisConfig HypothesisConfigFromJson(const nlohmann::json& j) {
+  HypothesisConfig config;
+  const auto number = [&j](const char* key, auto fallback) {
+    const auto it = j.find(key);
+    if (it == j.end()) return fallback;
+    if (!it->is_number()) throw std::invalid_argument(std::string(key) + " must be a number");
+    return it->template get<decltype(fallback)>();
+  };
+  config.voxel_m = number("voxel_m", config.voxel_m);
+  if (!(config.voxel_m >= 0.005f && config.voxel_m <= 0.2f)) {
+    throw std::invalid_argument("voxel_m must be in [0.005, 0.2]");
+  }
+  config.threads = number("threads", config.threads);
+  if (config.threads < 1 || config.threads > 16) {
+    throw std::invalid_argument("threads must be in [1, 16]");
+  }
+  return config;
 }
 
 ViewHypotheses BuildHypotheses(const affmap_segmented_view& view,

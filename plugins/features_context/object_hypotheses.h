@@ -5,6 +5,7 @@
 
 #include <Eigen/Core>
 #include <array>
+#include <nlohmann/json_fwd.hpp>
 #include <vector>
 
 #include "segment_geometry.h"
@@ -48,7 +49,8 @@ struct HypothesisConfig {
   /// The learned grouping's model (average linkage on its pair probabilities over the rules'
   /// grouping); nullptr groups by the rules alone.
   const GroupingModel* grouping_model = nullptr;
-  float pair_max_gap_m = 0.25f;  ///< training pairs: bounding boxes at most this far apart
+  float pair_max_gap_m = 0.25f;  ///< training pairs: bounding boxes at most this far apart (the
+                                 ///< model file records it and prediction uses that)
 };
 
 /// One object hypothesis and its evidence.
@@ -74,6 +76,11 @@ struct ViewHypotheses {
   std::vector<int> segment_object;
   std::vector<ObjectHypothesis> objects;
 };
+
+/// The grouping's tuning from the context plugin's config JSON (keys voxel_m in [0.005, 0.2] and
+/// threads in [1, 16]; other keys are left to the caller). Throws std::invalid_argument on a bad
+/// value.
+HypothesisConfig HypothesisConfigFromJson(const nlohmann::json& config);
 
 /// Training rows of the learned grouping from one labelled view.
 struct GroupingPairRows {

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 #include <unordered_map>
 
 #include "segment_relations.h"
@@ -126,6 +127,14 @@ void PairFeatures(const PairContext& context, SegmentPair pair, bool adjacent, b
 
 std::vector<int> AverageLinkage(size_t num_segments, std::span<const SegmentPair> pairs,
                                 std::span<const float> probabilities, float threshold) {
+  if (probabilities.size() != pairs.size()) {
+    throw std::invalid_argument("one probability per pair expected");
+  }
+  for (const SegmentPair& pair : pairs) {
+    if (pair.a >= num_segments || pair.b >= num_segments || pair.a == pair.b) {
+      throw std::invalid_argument("a pair names a segment out of range, or one segment twice");
+    }
+  }
   struct Link {
     double sum = 0;
     int count = 0;

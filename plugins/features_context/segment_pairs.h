@@ -24,9 +24,9 @@ struct SegmentPair {
 struct PairContext {
   const std::vector<SegmentStats>& stats;
   const std::vector<Eigen::Vector3f>& mean_rgb;  ///< per segment, 0..255; empty without colour
-  float stack_tolerance_m = 0.03f;
-  float surface_step_m = 0.015f;
-  float grip_max_width_m = 0.08f;
+  float stack_tolerance_m = 0.03f;  ///< HypothesisConfig::stack_tolerance_m
+  float surface_step_m = 0.015f;    ///< HypothesisConfig::surface_step_m
+  float grip_max_width_m = 0.08f;   ///< the robot profile's grip_max_width
 };
 
 /// Names of the pair features, in the order PairFeatures writes them.
@@ -47,8 +47,9 @@ void PairFeatures(const PairContext& context, SegmentPair pair, bool adjacent, b
 
 /// Average-linkage clustering: starting from one cluster per segment, repeatedly merges the
 /// two clusters whose candidate pairs have the highest mean probability, while that mean is at
-/// least threshold. Pairs not listed do not count. Returns a cluster representative per
-/// segment (the same value for segments of one cluster).
+/// least threshold. Pairs not listed do not count (they are neither for nor against a merge).
+/// Returns a cluster representative per segment: the smallest segment id of its cluster. Throws
+/// std::invalid_argument when the sizes disagree or a pair names a segment out of range.
 std::vector<int> AverageLinkage(size_t num_segments, std::span<const SegmentPair> pairs,
                                 std::span<const float> probabilities, float threshold);
 

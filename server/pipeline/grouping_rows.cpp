@@ -1,5 +1,8 @@
 #include "pipeline/grouping_rows.h"
 
+#include <nlohmann/json.hpp>
+#include <stdexcept>
+
 #include "cloud_io/cloud_decode.h"
 #include "features_context/object_hypotheses.h"
 #include "features_context/segment_pairs.h"
@@ -10,7 +13,8 @@ namespace {
 
 /// The rows of one labelled view, appended to blocks and same_object.
 Status AddViewRows(const Scene& scene, const SceneView& view, const PipelineConfig& config,
-                   std::vector<Eigen::MatrixXf>& blocks, std::vector<uint8_t>& same_object) {
+                   const plugins::HypothesisConfig& grouping, std::vector<Eigen::MatrixXf>& blocks,
+                   std::vector<uint8_t>& same_object) {
   auto cloud = ReadCloudFile(scene.folder / view.file);
   if (!cloud.ok()) {
     return Status(cloud.status().code(), view.file + ": " + cloud.status().message());
@@ -24,13 +28,26 @@ Status AddViewRows(const Scene& scene, const SceneView& view, const PipelineConf
   const std::vector<uint32_t> majority = MajorityObjects(CountSegmentObjectPoints(
       segmentation.point_segment, cloud->label, static_cast<size_t>(segmentation.num_segments())));
   const affmap_segmented_view abi = segmented->AbiView(cloud->rgb);
-  const auto stats = plugins::ComputeSegmentStats(abi);
-  plugins::GroupingPairRows rows = plugins::BuildGroupingPairRows(
-      abi, stats, plugins::ProfileLimitsFromJson(abi.robot_profile_json),
-      plugins::HypothesisConfig{}, majority);
-  same_object.insert(same_object.end(), rows.same_object.begin(), rows.same_object.end());
-  blocks.push_back(std::move(rows.features));
+  try {
+    const auto stats = plugins::ComputeSegmentStats(abi);
+    plugins::GroupingPairRows rows = plugins::BuildGroupingPairRows(
+        abi, stats, plugins::ProfileLimitsFromJson(abi.robot_profile_json), grouping, majority);
+    same_object.insert(same_object.end(), rows.same_object.begin(), rows.same_object.end());
+    blocks.push_back(std::move(rows.features));
+  } catch (const std::exception& error) {
+    return Status(ErrorCode::kInvalidArgument, view.file + ": " + error.what());
+  }
   return Status::Ok();
+}
+
+/// The grouping's tuning from the pipeline config's "features_context" object, as the plugin
+/// reads it, so that the pairs are those the plugin will score.
+Result<plugins::HypothesisConfig> GroupingConfig(const PipelineConfig& config) {
+  try {
+    return plugins::HypothesisConfigFromJson(nlohmann::json::parse(config.context_features_json));
+  } catch (const std::exception& error) {
+    return Status(ErrorCode::kInvalidValue, std::string("features_context: ") + error.what());
+  }
 }
 
 }  // namespace
@@ -39,13 +56,15 @@ const std::vector<std::string>& GroupingFeatureNames() { return plugins::PairFea
 
 Result<GroupingRows> BuildGroupingRows(const std::vector<std::filesystem::path>& scene_folders,
                                        const PipelineConfig& config, std::ostream& progress) {
+  auto grouping = GroupingConfig(config);
+  if (!grouping.ok()) return grouping.status();
   GroupingRows out;
   std::vector<Eigen::MatrixXf> blocks;
   for (size_t i = 0; i < scene_folders.size(); ++i) {
     auto scene = LoadScene(scene_folders[i]);
     if (!scene.ok()) return scene.status();
     for (const SceneView& view : scene->views) {
-      if (Status added = AddViewRows(*scene, view, config, blocks, out.same_object); !added.ok()) {
+      if (Status added = AddViewRows(*scene, view, config, *grouping, blocks, out.same_object); !added.ok()) {
         return Status(added.code(), scene_folders[i].string() + ": " + added.message());
       }
       ++out.views;

@@ -18,7 +18,7 @@ namespace affmap {
 struct GroupingRows {
   Eigen::MatrixXf features;          ///< one row per pair
   std::vector<uint8_t> same_object;  ///< 1 when both segments' majority object is one object
-  size_t views = 0;
+  size_t views = 0;                  ///< labelled views the rows come from
 };
 
 /// The pair features' names, in column order.

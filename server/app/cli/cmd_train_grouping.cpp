@@ -2,6 +2,7 @@
 // model (boosted trees on the pair features of plugins/features_context/segment_pairs.h) on
 // labelled scenes and writes it; models/grouping-model.json is this command's output on
 // generated scenes (see the README).
+#include <algorithm>
 #include <cstdio>
 #include <fstream>
 #include <iostream>
@@ -19,7 +20,6 @@ namespace {
 
 constexpr int kTrees = 200;
 constexpr int kTreeDepth = 5;
-constexpr float kLinkThreshold = 0.3f;  ///< chosen on generated scenes (README, Accuracy)
 
 /// Share of the rows where the 0/1 decisions equal same_object.
 double Agreement(const Eigen::VectorXf& decisions, const std::vector<uint8_t>& same_object) {
@@ -62,7 +62,9 @@ int RunTrainGrouping(const Args& args) {
 
   const double model_agreement =
       Agreement(gbt::PredictProbabilities(trees, rows->features).col(0), rows->same_object);
-  const double rules_agreement = Agreement(rows->features.col(1), rows->same_object);  // rules_join
+  const auto& names = GroupingFeatureNames();
+  const auto rules_join = std::find(names.begin(), names.end(), "rules_join") - names.begin();
+  const double rules_agreement = Agreement(rows->features.col(rules_join), rows->same_object);
   std::printf(
       "%zu pairs of %zu views; one object: %.1f %%; the rules agree on %.1f %%, the "
       "model (on its training pairs) on %.1f %%\n",
@@ -75,7 +77,7 @@ int RunTrainGrouping(const Args& args) {
                                    {"pairs", rows->same_object.size()},
                                    {"created_at", CurrentUtcTimestamp()}};
   const nlohmann::json file = plugins::GroupingModelToJson(
-      trees, kLinkThreshold, plugins::HypothesisConfig{}.pair_max_gap_m, training);
+      trees, plugins::kDefaultLinkThreshold, plugins::HypothesisConfig{}.pair_max_gap_m, training);
   std::ofstream stream(*out);
   stream << file.dump() << "\n";
   if (!stream) {

@@ -29,7 +29,7 @@ int PrintUsage(FILE* out) {
                "affmap %s: affordance maps from depth scans\n\n"
                "  affmap synth   --out DIR --seeds A-B [--views N]\n"
                "  affmap train   --scenes DIR... --out MODEL [--folds K]\n"
-               "  affmap train-grouping --scenes DIR... --out FILE\n"
+               "  affmap train-grouping --scenes DIR... --out FILE [--config FILE]\n"
                "  affmap eval    --scenes DIR... [--model MODEL]\n"
                "  affmap predict --scene DIR [--model MODEL] --out FILE\n"
                "  affmap info    FILE...\n"

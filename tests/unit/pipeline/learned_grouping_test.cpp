@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <nlohmann/json.hpp>
+#include <stdexcept>
 
 #include "features_context/grouping_model.h"
 #include "features_context/segment_pairs.h"
@@ -115,6 +116,22 @@ TEST(GroupingModelTest, TheEmbeddedModelLoadsAndOtherFilesAreRefused) {
   EXPECT_NE(error.find("other pair features"), std::string::npos) << error;
   EXPECT_FALSE(model.Load(nlohmann::json{{"format", "affmap-model"}}, &error));
   EXPECT_NE(error.find("format"), std::string::npos) << error;
+  EXPECT_FALSE(model.Load(nlohmann::json{{"format", 1}}, &error));  // wrong type: no throw
+  file = GroupingModelToJson(trees, 0.3f, 0.25f, nlohmann::json::object());
+  file["format_version"] = 1.5;
+  EXPECT_FALSE(model.Load(file, &error));
+  EXPECT_NE(error.find("format_version"), std::string::npos) << error;
+  file["format_version"] = 1;
+  file["link_threshold"] = "high";
+  EXPECT_FALSE(model.Load(file, &error));
+  EXPECT_NE(error.find("link_threshold"), std::string::npos) << error;
+}
+
+TEST(AverageLinkageTest, InconsistentInputIsAnErrorNotACrash) {
+  const std::vector<SegmentPair> pairs = {{0, 5}};
+  EXPECT_THROW(AverageLinkage(3, pairs, std::vector<float>{0.9f}, 0.5f), std::invalid_argument);
+  EXPECT_THROW(AverageLinkage(6, pairs, std::vector<float>{}, 0.5f), std::invalid_argument);
+  EXPECT_TRUE(AverageLinkage(0, {}, {}, 0.5f).empty());
 }
 
 TEST(ContextPluginTest, TheGroupingOptionIsLearnedRulesOrAnError) {
@@ -122,10 +139,14 @@ TEST(ContextPluginTest, TheGroupingOptionIsLearnedRulesOrAnError) {
     FeatureExtractor extractor;
     EXPECT_TRUE(extractor.Add(features_context_descriptor(), config).ok()) << config;
   }
-  FeatureExtractor extractor;
-  const Status refused = extractor.Add(features_context_descriptor(), R"({"grouping": "magic"})");
-  EXPECT_FALSE(refused.ok());
-  EXPECT_NE(refused.message().find("grouping"), std::string::npos) << refused.message();
+  for (const char* bad : {R"({"grouping": "magic"})", R"({"grouping_model_file": "/nonexistent"})",
+                          R"({"voxel_m": "fine"})"}) {
+    FeatureExtractor extractor;
+    const Status refused = extractor.Add(features_context_descriptor(), bad);
+    EXPECT_FALSE(refused.ok()) << bad;
+    const std::string key = nlohmann::json::parse(bad).begin().key();
+    EXPECT_NE(refused.message().find(key), std::string::npos) << refused.message();
+  }
 }
 
 }  // namespace
