@@ -312,7 +312,7 @@ class HypothesisBuilder {
         config_(config),
         voxels_(VoxeliseSegments(view, config.voxel_m)),
         grid_(voxels_),
-        mean_rgb_(SegmentMeanColours(view)) {}
+        view_(view) {}
 
   /// The learned grouping's training rows: the nearby movable pairs whose segments both have an
   /// object (segment_object_id > 0), and whether it is the same one.
@@ -320,8 +320,7 @@ class HypothesisBuilder {
     if (segment_object_id.size() != stats_.size()) {
       throw std::invalid_argument("one object id per segment expected");
     }
-    out_.roles.resize(stats_.size());
-    for (size_t s = 0; s < stats_.size(); ++s) out_.roles[s] = RoleOf(stats_[s], config_);
+    AssignRoles();
     std::vector<std::pair<uint32_t, uint32_t>> support;
     const auto adjacent = AdjacentPairs(grid_, stats_.size());
     UnionFind rules = RuleComponents(adjacent, support);
@@ -339,8 +338,7 @@ class HypothesisBuilder {
   }
 
   ViewHypotheses Build() {
-    out_.roles.resize(stats_.size());
-    for (size_t s = 0; s < stats_.size(); ++s) out_.roles[s] = RoleOf(stats_[s], config_);
+    AssignRoles();
     GroupSegments();
     CollectCells();
     // Largest objects first, so that the threads finish together instead of one taking the
@@ -360,6 +358,12 @@ class HypothesisBuilder {
 
  private:
   bool Movable(uint32_t s) const { return out_.roles[s] == SegmentRole::kMovable; }
+
+  /// Each segment's role before grouping: floor, wall or movable.
+  void AssignRoles() {
+    out_.roles.resize(stats_.size());
+    for (size_t s = 0; s < stats_.size(); ++s) out_.roles[s] = RoleOf(stats_[s], config_);
+  }
 
   void JoinLegsToSurfaces(UnionFind& components) const {
     for (uint32_t leg = 0; leg < stats_.size(); ++leg) {
@@ -412,7 +416,8 @@ class HypothesisBuilder {
     std::vector<bool> movable(stats_.size());
     for (uint32_t s = 0; s < stats_.size(); ++s) movable[s] = Movable(s);
     std::vector<SegmentPair> pairs = NearbyPairs(stats_, movable, max_gap_m);
-    const PairContext context{stats_, mean_rgb_, config_.stack_tolerance_m, config_.surface_step_m,
+    const std::vector<Eigen::Vector3f> mean_rgb = SegmentMeanColours(view_);
+    const PairContext context{stats_, mean_rgb, config_.stack_tolerance_m, config_.surface_step_m,
                               limits_.grip_max_width_m};
     using RowMajor = Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
     RowMajor rows(static_cast<Eigen::Index>(pairs.size()),
@@ -683,7 +688,7 @@ class HypothesisBuilder {
   HypothesisConfig config_;
   std::vector<SegmentVoxel> voxels_;
   OccupancyGrid grid_;
-  std::vector<Eigen::Vector3f> mean_rgb_;  ///< per segment, 0..255; empty without colour
+  const affmap_segmented_view& view_;  ///< outlives the builder (BuildHypotheses' argument)
   ViewHypotheses out_;
   std::vector<std::set<int>> supporters_, load_;
   std::vector<std::vector<uint32_t>> object_cells_;  ///< run indices of each object's cells

@@ -15,11 +15,6 @@ Eigen::Vector3f BoxGaps(const SegmentStats& a, const SegmentStats& b) {
   return (a.min - b.max).cwiseMax(b.min - a.max).cwiseMax(0.f);
 }
 
-/// (lambda_0 - lambda_1) / lambda_0: 1 for a line, 0 for a disc.
-float Linearity(const SegmentStats& s) {
-  return (s.eigenvalues(0) - s.eigenvalues(1)) / std::max(s.eigenvalues(0), 1e-9f);
-}
-
 /// Chromaticity distance and brightness ratio of two mean colours; -1, -1 without colour.
 std::pair<float, float> ColourContrast(const std::vector<Eigen::Vector3f>& mean_rgb,
                                        SegmentPair pair) {

@@ -24,9 +24,9 @@ struct SegmentPair {
 struct PairContext {
   const std::vector<SegmentStats>& stats;
   const std::vector<Eigen::Vector3f>& mean_rgb;  ///< per segment, 0..255; empty without colour
-  float stack_tolerance_m = 0.03f;  ///< HypothesisConfig::stack_tolerance_m
-  float surface_step_m = 0.015f;    ///< HypothesisConfig::surface_step_m
-  float grip_max_width_m = 0.08f;   ///< the robot profile's grip_max_width
+  float stack_tolerance_m = 0.03f;               ///< HypothesisConfig::stack_tolerance_m
+  float surface_step_m = 0.015f;                 ///< HypothesisConfig::surface_step_m
+  float grip_max_width_m = 0.08f;                ///< the robot profile's grip_max_width
 };
 
 /// Names of the pair features, in the order PairFeatures writes them.

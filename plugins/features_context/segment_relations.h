@@ -14,6 +14,8 @@ bool StandsAbove(const SegmentStats& a, const SegmentStats& b, float tolerance,
 int StackOrder(const SegmentStats& a, const SegmentStats& b, float tolerance, float surface_step_m);
 /// True when a non-horizontal segment passes through the plane of a horizontal one.
 bool PassesThroughSurface(const SegmentStats& surface, const SegmentStats& other, float tolerance);
+/// (lambda_0 - lambda_1) / lambda_0 of the covariance: 1 for a line, 0 for a disc.
+float Linearity(const SegmentStats& s);
 /// True for a piece of a bar at most max_width_m across, vertical or horizontal.
 bool IsBarPiece(const SegmentStats& s, float max_width_m, bool vertical);
 /// A thin vertical part whose top ends just under a horizontal surface, within its extent.
