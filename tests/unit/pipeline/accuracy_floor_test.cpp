@@ -57,7 +57,7 @@ TEST_P(AccuracyFloorTest, DefaultModelStaysAboveTheMeasuredFigures) {
 // mosd-affordance 85.3 / 92.7 positive, 79.7 / 80.8 weighted.
 INSTANTIATE_TEST_SUITE_P(
     SharedData, AccuracyFloorTest,
-    ::testing::Values(AccuracyFloor{"synthetic-office", 0.76, 0.76, 0.91, 0.90},
+    ::testing::Values(AccuracyFloor{"synthetic-office", 0.77, 0.77, 0.91, 0.91},
                       AccuracyFloor{"mosd-affordance", 0.84, 0.91, 0.78, 0.79}),
     [](const ::testing::TestParamInfo<AccuracyFloor>& info) {
       return info.param.data_set[0] == 's' ? std::string("synthetic_office")
