@@ -20,6 +20,7 @@
 namespace affmap::plugins {
 namespace {
 
+constexpr float kUprightMaxNormalZ = 0.5f;  ///< |normal z| under this: an upright part
 constexpr int kDirections[4][2] = {{1, 0}, {0, 1}, {-1, 0}, {0, -1}};  // front, left, back, right
 
 SegmentRole RoleOf(const SegmentStats& s, const HypothesisConfig& config) {
@@ -551,18 +552,24 @@ class HypothesisBuilder {
   /// True when the cell `above` (its entries above_entries) holds another object (not a
   /// supporter, its load or a wall) whose points lie over object o's points among cell_entries,
   /// within half a voxel horizontally. The voxel grid alone would put a table edge 1 cm beside a
-  /// chair's back over the chair. A blocker segment that reaches down to the object's point
-  /// stands beside it, not over it (a table leg 2 cm from the seat of a tucked chair): two solid
-  /// things cannot share a column with one both under and over the other.
+  /// chair's back over the chair. An upright blocker segment that reaches down to the object's
+  /// point stands beside it, not over it (a table leg 2 cm from the seat of a tucked chair): two
+  /// solid things cannot share a column with one both under and over the other. The segment's
+  /// lowest point is taken wherever the view shows it, because the seat hides the leg's lower
+  /// part in the seat's own columns.
   bool BlocksOverhead(int o, std::span<const CellEntry> cell_entries, const Eigen::Vector3i& above,
                       std::span<const CellEntry> above_entries) const {
     if (InIgnoredBand(above)) return false;
     const float radius_m = 0.5f * config_.voxel_m;
     for (const CellEntry& blocker : above_entries) {
       if (!MayBlock(o, blocker.segment, false)) continue;
-      const float blocker_bottom_m = stats_[blocker.segment].min.z();
+      const SegmentStats& blocker_stats = stats_[blocker.segment];
+      // Only an upright part (a leg, a post, a vertical board) can stand beside: a segment that
+      // is mostly a horizontal surface is a roof, even when a leg of it reaches the floor.
+      const bool upright = std::abs(blocker_stats.pca_normal.z()) < kUprightMaxNormalZ;
+      const float bottom_m = upright ? blocker_stats.min.z() : INFINITY;
       for (const CellEntry& own : cell_entries) {
-        if (out_.segment_object[own.segment] != o || blocker_bottom_m <= own.mean.z()) continue;
+        if (out_.segment_object[own.segment] != o || bottom_m <= own.mean.z()) continue;
         if ((blocker.mean.head<2>() - own.mean.head<2>()).norm() <= radius_m) return true;
       }
     }

@@ -53,8 +53,8 @@ TEST_P(AccuracyFloorTest, DefaultModelStaysAboveTheMeasuredFigures) {
   EXPECT_GE(table->average_weighted.recall, floor.min_weighted_recall) << shown.str();
 }
 
-// Measured (README, Accuracy): synthetic-office 77.3 / 77.2 positive, 92.2 / 91.9 weighted;
-// mosd-affordance 85.3 / 92.7 positive, 79.7 / 80.8 weighted.
+// Measured (README, Accuracy): synthetic-office 77.9 / 78.3 positive, 92.3 / 92.0 weighted;
+// mosd-affordance 85.3 / 92.4 positive, 79.5 / 80.6 weighted.
 INSTANTIATE_TEST_SUITE_P(
     SharedData, AccuracyFloorTest,
     ::testing::Values(AccuracyFloor{"synthetic-office", 0.77, 0.77, 0.91, 0.91},

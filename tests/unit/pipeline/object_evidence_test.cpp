@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Core>
+#include <cmath>
+#include <cstdint>
 #include <vector>
 
 #include "features_context/object_hypotheses.h"
@@ -10,31 +12,37 @@
 namespace affmap::plugins {
 namespace {
 
+/// A face of an axis-aligned box.
+enum class Face { kTop, kFront /* the -x face */ };
+
 /// Points and segments of a hand-built view, base frame.
 class ViewBuilder {
  public:
-  /// Adds a segment: the points of one face of an axis-aligned box ("top", "front": the -x
-  /// face, "back": the +x face), sampled every spacing_m.
-  void AddSegment(const Eigen::Vector3f& min, const Eigen::Vector3f& max, const char* face,
-                  float spacing_m = 0.01f) {
-    const std::string which(face);
-    const auto steps = [&](float from, float to) {
-      return std::max(1, static_cast<int>((to - from) / spacing_m));
+  /// Adds the points of one face of the box [min, max] to the open segment, every 0.01 m.
+  void AddFace(const Eigen::Vector3f& min, const Eigen::Vector3f& max, Face face) {
+    constexpr float kSpacingM = 0.01f;
+    const auto steps = [](float from, float to) {
+      return static_cast<int>(std::lround((to - from) / kSpacingM));
     };
-    if (which == "top") {
+    if (face == Face::kTop) {
       for (int i = 0; i <= steps(min.x(), max.x()); ++i)
         for (int j = 0; j <= steps(min.y(), max.y()); ++j)
-          Add({min.x() + i * spacing_m, min.y() + j * spacing_m, max.z()});
+          Add({min.x() + i * kSpacingM, min.y() + j * kSpacingM, max.z()});
     } else {
-      const float x = which == "front" ? min.x() : max.x();
       for (int j = 0; j <= steps(min.y(), max.y()); ++j)
         for (int k = 0; k <= steps(min.z(), max.z()); ++k)
-          Add({x, min.y() + j * spacing_m, min.z() + k * spacing_m});
+          Add({min.x(), min.y() + j * kSpacingM, min.z() + k * kSpacingM});
     }
-    offsets_.push_back(static_cast<uint32_t>(xyz_.size() / 3));
+  }
+  /// Closes the open segment.
+  void EndSegment() { offsets_.push_back(static_cast<uint32_t>(xyz_.size() / 3)); }
+  /// Adds a segment of one face.
+  void AddSegment(const Eigen::Vector3f& min, const Eigen::Vector3f& max, Face face) {
+    AddFace(min, max, face);
+    EndSegment();
   }
 
-  /// The view; valid while the builder lives.
+  /// The view; valid while the builder lives and adds nothing more.
   affmap_segmented_view View() {
     indices_.resize(xyz_.size() / 3);
     for (uint32_t i = 0; i < indices_.size(); ++i) indices_[i] = i;
@@ -65,11 +73,13 @@ ViewHypotheses RuleHypotheses(const affmap_segmented_view& view) {
 
 TEST(ObjectEvidenceTest, ATableLegBesideASeatDoesNotBlockItsLift) {
   ViewBuilder builder;
-  // A chair seat 0.4 x 0.4 m at 0.45 m, tucked under a table top at 0.70 m (0.25 m over it:
-  // beyond the 0.10 m lift clearance), one of whose legs rises 3 mm beside the seat's edge.
-  builder.AddSegment({1.0f, -0.195f, 0.41f}, {1.4f, 0.205f, 0.45f}, "top");
-  builder.AddSegment({1.2f, 0.208f, 0.0f}, {1.24f, 0.248f, 0.70f}, "front");
-  builder.AddSegment({1.1f, 0.2f, 0.70f}, {2.1f, 1.0f, 0.73f}, "top");
+  // A chair seat 0.4 x 0.4 m at 0.45 m (its edge at y = 0.205 m, in the 2 cm cells 10 from
+  // y = 0.20 m), tucked under a table top at 0.73 m (0.28 m over it: beyond the 0.10 m lift
+  // clearance), one of whose legs rises 3 mm beside the seat's edge. In the seat's edge cells the
+  // leg's voxel means lie 8 mm from the seat's, within the half-voxel "over" radius.
+  builder.AddSegment({1.005f, -0.195f, 0.41f}, {1.405f, 0.205f, 0.45f}, Face::kTop);
+  builder.AddSegment({1.205f, 0.208f, 0.0f}, {1.245f, 0.248f, 0.70f}, Face::kFront);
+  builder.AddSegment({1.1f, 0.2f, 0.70f}, {2.1f, 1.0f, 0.73f}, Face::kTop);
   const affmap_segmented_view view = builder.View();
   const ViewHypotheses h = RuleHypotheses(view);
   ASSERT_NE(h.segment_object[0], h.segment_object[1]) << "the leg is not the seat's";
@@ -79,8 +89,22 @@ TEST(ObjectEvidenceTest, ATableLegBesideASeatDoesNotBlockItsLift) {
 
 TEST(ObjectEvidenceTest, ATableTopJustOverABoxBlocksItsLift) {
   ViewBuilder builder;
-  builder.AddSegment({1.0f, -0.2f, 0.0f}, {1.4f, 0.2f, 0.60f}, "top");   // box top at 0.60 m
-  builder.AddSegment({0.9f, -0.3f, 0.66f}, {1.6f, 0.3f, 0.68f}, "top");  // 0.06 m over it
+  builder.AddSegment({1.0f, -0.2f, 0.0f}, {1.4f, 0.2f, 0.60f}, Face::kTop);   // box top, 0.60 m
+  builder.AddSegment({0.9f, -0.3f, 0.66f}, {1.6f, 0.3f, 0.68f}, Face::kTop);  // 0.08 m over it
+  const affmap_segmented_view view = builder.View();
+  const ViewHypotheses h = RuleHypotheses(view);
+  ASSERT_NE(h.segment_object[0], h.segment_object[1]);
+  EXPECT_GT(h.objects[h.segment_object[0]].lift_hits, 0);
+}
+
+TEST(ObjectEvidenceTest, ATopThatReachesDownElsewhereStillBlocksTheBoxUnderIt) {
+  ViewBuilder builder;
+  builder.AddSegment({1.0f, -0.2f, 0.0f}, {1.4f, 0.2f, 0.60f}, Face::kTop);  // box top, 0.60 m
+  // A table top 0.08 m over the box and one of its legs, 0.2 m away, in one segment: the
+  // segment reaches the floor, but not in the box's columns.
+  builder.AddFace({0.9f, -0.3f, 0.66f}, {1.6f, 0.5f, 0.68f}, Face::kTop);
+  builder.AddFace({1.2f, 0.42f, 0.0f}, {1.24f, 0.46f, 0.68f}, Face::kFront);
+  builder.EndSegment();
   const affmap_segmented_view view = builder.View();
   const ViewHypotheses h = RuleHypotheses(view);
   ASSERT_NE(h.segment_object[0], h.segment_object[1]);
