@@ -38,12 +38,12 @@ bool PassesThroughSurface(const SegmentStats& surface, const SegmentStats& other
   return other.min.z() < plane_z - tolerance && other.max.z() > plane_z + tolerance;
 }
 
-/// True for a piece of a bar: linear, at most max_width_m across, its long axis vertical (within
-/// acos(0.8)) when vertical is set, horizontal (within asin(0.3)) otherwise.
 float Linearity(const SegmentStats& s) {
   return (s.eigenvalues(0) - s.eigenvalues(1)) / std::max(s.eigenvalues(0), 1e-9f);
 }
 
+/// True for a piece of a bar: linear, at most max_width_m across, its long axis vertical (within
+/// acos(0.8)) when vertical is set, horizontal (within asin(0.3)) otherwise.
 bool IsBarPiece(const SegmentStats& s, float max_width_m, bool vertical) {
   const float axis_z = std::abs(s.eigenvectors.col(0).z());
   const bool linear = Linearity(s) > 0.6f && s.width_m() <= max_width_m;

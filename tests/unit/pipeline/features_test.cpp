@@ -3,6 +3,7 @@
 
 #include <cmath>
 
+#include "hand_built_view.h"
 #include "pipeline/feature_extractor.h"
 
 extern "C" const affmap_plugin_descriptor* features_paper_descriptor(void);
@@ -10,33 +11,8 @@ extern "C" const affmap_plugin_descriptor* features_paper_descriptor(void);
 namespace affmap {
 namespace {
 
-struct ShapeView {
-  std::vector<float> xyz;
-  std::vector<uint32_t> offsets{0};
-  std::vector<uint32_t> points;
-  float origin[3] = {0, 0, 0};
-
-  void AddSegment(const std::vector<Eigen::Vector3f>& segment) {
-    for (const auto& p : segment) {
-      points.push_back(static_cast<uint32_t>(xyz.size() / 3));
-      xyz.insert(xyz.end(), {p.x(), p.y(), p.z()});
-    }
-    offsets.push_back(static_cast<uint32_t>(points.size()));
-  }
-  affmap_segmented_view Abi() const {
-    affmap_segmented_view view{};
-    view.xyz_base = xyz.data();
-    view.num_points = xyz.size() / 3;
-    view.segment_offsets = offsets.data();
-    view.segment_points = points.data();
-    view.num_segments = offsets.size() - 1;
-    view.sensor_origin_base = origin;
-    view.robot_profile_json = "{}";
-    return view;
-  }
-};
-
-float Feature(const FeatureExtractor& e, const Eigen::MatrixXf& m, int row, const std::string& name) {
+float Feature(const FeatureExtractor& e, const Eigen::MatrixXf& m, int row,
+              const std::string& name) {
   const auto& names = e.feature_names();
   const auto it = std::find(names.begin(), names.end(), name);
   EXPECT_NE(it, names.end()) << name;
@@ -44,11 +20,12 @@ float Feature(const FeatureExtractor& e, const Eigen::MatrixXf& m, int row, cons
 }
 
 TEST(PaperFeaturesTest, PlaneLineSphereAndOccupancy) {
-  ShapeView shapes;
+  HandBuiltView shapes;
   std::vector<Eigen::Vector3f> plane, line, sphere;
   for (int i = 0; i < 50; ++i)
-    for (int j = 0; j < 50; ++j) plane.emplace_back(2.f + i * 0.01f, j * 0.01f, 0.f);  // 0.49 m square
-  for (int i = 0; i < 100; ++i) line.emplace_back(2.f, 1.f, 0.2f + i * 0.01f);       // vertical line
+    for (int j = 0; j < 50; ++j)
+      plane.emplace_back(2.f + i * 0.01f, j * 0.01f, 0.f);                      // 0.49 m square
+  for (int i = 0; i < 100; ++i) line.emplace_back(2.f, 1.f, 0.2f + i * 0.01f);  // vertical line
   for (int i = 0; i < 1600; ++i) {  // a Fibonacci sphere: evenly spread points
     const float z = 1.f - 2.f * (i + 0.5f) / 1600, r = std::sqrt(1.f - z * z);
     const float phi = static_cast<float>(i * M_PI * (3.0 - std::sqrt(5.0)));
