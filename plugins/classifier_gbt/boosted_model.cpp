@@ -63,7 +63,8 @@ LabelEnsemble TrainLabel(const Eigen::MatrixXf& features, const BinMatrix& bins,
                          const FeatureBins& edges, const TargetMatrix& targets, Eigen::Index label,
                          const BoostOptions& options) {
   LabelEnsemble ensemble;
-  ensemble.base_score = PriorLogOdds(targets, label, &ensemble.positives);
+  const double w = options.positive_weight;
+  ensemble.base_score = PriorLogOdds(targets, label, &ensemble.positives) + std::log(w);
   const auto rows = static_cast<int>(features.rows());
   std::vector<double> scores(rows, ensemble.base_score), gradients(rows), hessians(rows);
   TreeTrainingData data{&bins, &edges, &gradients, &hessians, {}, {}};
@@ -72,8 +73,9 @@ LabelEnsemble TrainLabel(const Eigen::MatrixXf& features, const BinMatrix& bins,
   for (int round = 0; round < options.num_trees; ++round) {
     for (int row = 0; row < rows; ++row) {
       const double p = Sigmoid(scores[row]);
-      gradients[row] = p - targets(row, label);
-      hessians[row] = std::max(p * (1.0 - p), kMinHessian);
+      const double weight = targets(row, label) != 0 ? w : 1.0;
+      gradients[row] = weight * (p - targets(row, label));
+      hessians[row] = weight * std::max(p * (1.0 - p), kMinHessian);
     }
     sampler.Draw(&data);
     ensemble.trees.push_back(GrowTree(data, options.tree));

@@ -18,6 +18,9 @@ struct BoostOptions {
   double column_subsample = 0.8;  ///< fraction of features each tree may split on, in (0, 1]
   int max_bins = 64;              ///< split candidates per feature, in [2, 256]
   uint64_t seed = 1;              ///< sampling is deterministic for a seed
+  /// Weight of a positive row against a negative one in the loss (and the prior): under 1
+  /// trades recall for precision at the 0.5 threshold, over 1 the other way.
+  double positive_weight = 1.0;
 };
 
 /// One label: the prior log-odds plus the trees' sum is the label's log-odds.

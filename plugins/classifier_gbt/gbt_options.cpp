@@ -55,6 +55,7 @@ const std::map<std::string, OptionReader>& Readers() {
       {"min_split_gain", TreeNumber(&TreeOptions::min_split_gain, 0, false, kUnbounded)},
       {"row_subsample", Number(&BoostOptions::row_subsample, 0, true, 1)},
       {"column_subsample", Number(&BoostOptions::column_subsample, 0, true, 1)},
+      {"positive_weight", Number(&BoostOptions::positive_weight, 0, true, 100)},
   };
   return readers;
 }
@@ -84,7 +85,8 @@ json BoostOptionsToJson(const BoostOptions& options) {
           {"min_child_hessian", options.tree.min_child_hessian},
           {"min_split_gain", options.tree.min_split_gain},
           {"row_subsample", options.row_subsample},
-          {"column_subsample", options.column_subsample}};
+          {"column_subsample", options.column_subsample},
+          {"positive_weight", options.positive_weight}};
 }
 
 }  // namespace affmap::gbt

@@ -48,14 +48,16 @@ struct Problem {
   }
 };
 
-Eigen::VectorXd SampleWeights(const Eigen::VectorXd& targets, bool balance_classes) {
+/// Per row: the class-balancing weight when asked for (and both classes occur), the positives'
+/// times options.positive_weight.
+Eigen::VectorXd SampleWeights(const Eigen::VectorXd& targets, const FitOptions& options) {
   const double rows = static_cast<double>(targets.size());
   const double positives = targets.sum();
-  if (!balance_classes || positives == 0 || positives == rows) {
-    return Eigen::VectorXd::Ones(targets.size());
+  double positive_weight = options.positive_weight, negative_weight = 1.0;
+  if (options.balance_classes && positives > 0 && positives < rows) {
+    positive_weight *= rows / (2.0 * positives);
+    negative_weight = rows / (2.0 * (rows - positives));
   }
-  const double positive_weight = rows / (2.0 * positives);
-  const double negative_weight = rows / (2.0 * (rows - positives));
   return targets.unaryExpr([&](double y) { return y > 0.5 ? positive_weight : negative_weight; });
 }
 
@@ -112,7 +114,7 @@ Problem MakeProblem(const Eigen::MatrixXd& standardized, const Eigen::VectorXd& 
   problem.design.col(0).setOnes();
   problem.design.rightCols(standardized.cols()) = standardized;
   problem.targets = targets;
-  problem.sample_weights = SampleWeights(targets, options.balance_classes);
+  problem.sample_weights = SampleWeights(targets, options);
   problem.l2 = options.l2;
   return problem;
 }

@@ -13,6 +13,7 @@ using classifier::Refuse;
 using nlohmann::json;
 
 constexpr int kMaxIterationsLimit = 1000;
+constexpr double kMaxPositiveWeight = 100;
 constexpr double kUnbounded = std::numeric_limits<double>::infinity();
 
 /// Applies one option key; false with an error for a bad value or an unknown key.
@@ -21,6 +22,10 @@ bool ApplyFitOption(const std::string& key, const json& value, FitOptions* optio
   if (key == "l2") return ReadBoundedNumber(value, key, 0, false, kUnbounded, &options->l2, error);
   if (key == "gradient_tolerance") {
     return ReadBoundedNumber(value, key, 0, true, kUnbounded, &options->gradient_tolerance, error);
+  }
+  if (key == "positive_weight") {
+    return ReadBoundedNumber(value, key, 0, true, kMaxPositiveWeight, &options->positive_weight,
+                             error);
   }
   if (key == "balance_classes") {
     if (!value.is_boolean()) return Refuse(error, "option balance_classes must be true or false");
@@ -54,6 +59,7 @@ bool ParseFitOptions(const json& object, const FitOptions& base, FitOptions* out
 nlohmann::json FitOptionsToJson(const FitOptions& options) {
   return {{"l2", options.l2},
           {"balance_classes", options.balance_classes},
+          {"positive_weight", options.positive_weight},
           {"max_iterations", options.max_iterations},
           {"gradient_tolerance", options.gradient_tolerance}};
 }

@@ -87,6 +87,28 @@ TEST(GbtPluginTest, OneStumpMatchesTheHandComputedSplitAndLeaves) {
   EXPECT_NEAR(p[1], Sigmoid(2.0), 1e-6);
 }
 
+// The same stump with positive_weight 0.5. The weighted prior odds are 0.5 * 1/1, so the base
+// score is ln 0.5 and every p is 1/3. Gradients: 1/3 for the negatives, 0.5 (1/3 - 1) = -1/3
+// for the positives; hessians p (1 - p) = 2/9, halved to 1/9 for the positives. The split at
+// 1.5 still wins (gain 1 + 2 = 3 against 0.75 at 0.5 and 1.2 at 2.5); its leaves are
+// -(2/3) / (4/9) = -1.5 and (2/3) / (2/9) = +3.
+TEST(GbtPluginTest, PositiveWeightScalesThePositivesInThePriorAndTheLoss) {
+  RawGbt classifier;
+  const std::string options = std::string(kOneStump).insert(1, R"("positive_weight": 0.5, )");
+  const json parameters = classifier.Train({0, 1, 2, 3}, {0, 0, 1, 1}, 4, 1, 1, options.c_str());
+  ASSERT_FALSE(parameters.is_null()) << classifier.error();
+  EXPECT_NEAR(parameters["labels"][0]["base_score"].get<double>(), std::log(0.5), 1e-12);
+  const json& tree = parameters["labels"][0]["trees"][0];
+  EXPECT_FLOAT_EQ(tree["threshold"][0].get<float>(), 1.5f);
+  EXPECT_FLOAT_EQ(tree["value"][1].get<float>(), -1.5f);
+  EXPECT_FLOAT_EQ(tree["value"][2].get<float>(), 3.0f);
+  EXPECT_EQ(parameters["options"]["positive_weight"], 0.5);
+  const std::vector<float> p = classifier.Predict({1.4f, 1.6f}, 2, 1, 1);
+  ASSERT_EQ(p.size(), 2u) << classifier.error();
+  EXPECT_NEAR(p[0], Sigmoid(std::log(0.5) - 1.5), 1e-6);
+  EXPECT_NEAR(p[1], Sigmoid(std::log(0.5) + 3.0), 1e-6);
+}
+
 TEST(GbtPluginTest, LearnsXorWhichTheLogisticRegressionCannot) {
   const XorData train = MakeXor(50, 0.2f);
   const XorData test = MakeXor(9, 0.15f);
@@ -153,6 +175,7 @@ TEST(GbtPluginTest, OptionsAreCheckedByName) {
   EXPECT_FALSE(RawGbt(R"({"num_trees": 0})").created());
   EXPECT_FALSE(RawGbt(R"({"row_subsample": 1.5})").created());
   EXPECT_FALSE(RawGbt(R"({"bogus": 1})").created());
+  EXPECT_FALSE(RawGbt(R"({"positive_weight": 0})").created());
   RawGbt classifier;
   EXPECT_TRUE(classifier.Train({0, 1}, {0, 1}, 2, 1, 1, R"({"max_depth": 13})").is_null());
   EXPECT_EQ(classifier.error(), "option max_depth must be an integer in [1, 12]");

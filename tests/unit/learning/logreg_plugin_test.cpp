@@ -152,6 +152,22 @@ TEST(LogregPluginTest, BalancedClassesRaiseTheRareClassProbability) {
   EXPECT_TRUE(q["options"]["balance_classes"].get<bool>());
 }
 
+TEST(LogregPluginTest, PositiveWeightMovesTheInterceptToTheWeightedBaseRate) {
+  // A constant feature leaves the intercept alone; it solves sum_i c_i (p - y_i) = 0, so
+  // p = w k / (w k + n - k): one positive in four rows gives 1/4 unweighted and, with the
+  // positive weighted 3, 3 / (3 + 3) = 1/2 (intercept 0).
+  const std::vector<float> x = {5, 5, 5, 5};
+  const std::vector<uint8_t> y = {0, 0, 0, 1};
+  RawClassifier plain, weighted;
+  const json p = plain.Train(x, y, 4, 1, 1);
+  const json q = weighted.Train(x, y, 4, 1, 1, R"({"positive_weight": 3})");
+  ASSERT_FALSE(p.is_null() || q.is_null()) << weighted.error();
+  EXPECT_NEAR(p["labels"][0]["intercept"].get<double>(), std::log(1.0 / 3.0), 1e-7);
+  EXPECT_NEAR(q["labels"][0]["intercept"].get<double>(), 0.0, 1e-7);
+  EXPECT_EQ(q["options"]["positive_weight"], 3.0);
+  EXPECT_TRUE(RawClassifier().Train(x, y, 4, 1, 1, R"({"positive_weight": 0})").is_null());
+}
+
 TEST(LogregPluginTest, RefusesNonFiniteFeaturesNamingRowAndColumn) {
   RawClassifier classifier;
   std::vector<float> x = {0, 0, 1, 1, 2, 2, 3, 3};
