@@ -21,11 +21,15 @@ const float* RowStart(const Eigen::MatrixXf& features, Eigen::Index row) {
   return features.cols() > 0 ? features.data() + row : nullptr;
 }
 
-/// The log-odds of the positive share of target, clamped away from 0 and 1.
-double PriorLogOdds(const TargetMatrix& targets, Eigen::Index label, size_t* positives) {
+/// The log-odds of the positive share of target, the positives weighted by positive_weight,
+/// clamped away from 0 and 1 (a label of one class gets the clamp whatever the weight).
+double PriorLogOdds(const TargetMatrix& targets, Eigen::Index label, double positive_weight,
+                    size_t* positives) {
   *positives = static_cast<size_t>(targets.col(label).cast<int>().sum());
-  const double share =
-      std::clamp(static_cast<double>(*positives) / targets.rows(), kPriorClamp, 1.0 - kPriorClamp);
+  const double weighted_positives = positive_weight * static_cast<double>(*positives);
+  const double negatives = static_cast<double>(targets.rows() - *positives);
+  const double share = std::clamp(weighted_positives / (weighted_positives + negatives),
+                                  kPriorClamp, 1.0 - kPriorClamp);
   return std::log(share / (1.0 - share));
 }
 
@@ -64,7 +68,7 @@ LabelEnsemble TrainLabel(const Eigen::MatrixXf& features, const BinMatrix& bins,
                          const BoostOptions& options) {
   LabelEnsemble ensemble;
   const double w = options.positive_weight;
-  ensemble.base_score = PriorLogOdds(targets, label, &ensemble.positives) + std::log(w);
+  ensemble.base_score = PriorLogOdds(targets, label, w, &ensemble.positives);
   const auto rows = static_cast<int>(features.rows());
   std::vector<double> scores(rows, ensemble.base_score), gradients(rows), hessians(rows);
   TreeTrainingData data{&bins, &edges, &gradients, &hessians, {}, {}};

@@ -19,7 +19,8 @@ struct BoostOptions {
   int max_bins = 64;              ///< split candidates per feature, in [2, 256]
   uint64_t seed = 1;              ///< sampling is deterministic for a seed
   /// Weight of a positive row against a negative one in the loss (and the prior): under 1
-  /// trades recall for precision at the 0.5 threshold, over 1 the other way.
+  /// trades recall for precision at the 0.5 threshold, over 1 the other way. Hessian sums
+  /// (min_child_hessian) are then in weighted rows.
   double positive_weight = 1.0;
 };
 

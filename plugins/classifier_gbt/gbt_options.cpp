@@ -55,7 +55,8 @@ const std::map<std::string, OptionReader>& Readers() {
       {"min_split_gain", TreeNumber(&TreeOptions::min_split_gain, 0, false, kUnbounded)},
       {"row_subsample", Number(&BoostOptions::row_subsample, 0, true, 1)},
       {"column_subsample", Number(&BoostOptions::column_subsample, 0, true, 1)},
-      {"positive_weight", Number(&BoostOptions::positive_weight, 0, true, 100)},
+      {"positive_weight",
+       Number(&BoostOptions::positive_weight, 0, true, classifier::kMaxPositiveWeight)},
   };
   return readers;
 }
@@ -76,17 +77,19 @@ bool ParseBoostOptions(const json& object, const BoostOptions& base, BoostOption
 }
 
 json BoostOptionsToJson(const BoostOptions& options) {
-  return {{"num_trees", options.num_trees},
-          {"max_depth", options.tree.max_depth},
-          {"max_bins", options.max_bins},
-          {"seed", options.seed},
-          {"learning_rate", options.tree.learning_rate},
-          {"l2", options.tree.l2},
-          {"min_child_hessian", options.tree.min_child_hessian},
-          {"min_split_gain", options.tree.min_split_gain},
-          {"row_subsample", options.row_subsample},
-          {"column_subsample", options.column_subsample},
-          {"positive_weight", options.positive_weight}};
+  json recorded = {{"num_trees", options.num_trees},
+                   {"max_depth", options.tree.max_depth},
+                   {"max_bins", options.max_bins},
+                   {"seed", options.seed},
+                   {"learning_rate", options.tree.learning_rate},
+                   {"l2", options.tree.l2},
+                   {"min_child_hessian", options.tree.min_child_hessian},
+                   {"min_split_gain", options.tree.min_split_gain},
+                   {"row_subsample", options.row_subsample},
+                   {"column_subsample", options.column_subsample}};
+  // Recorded only when set, so that builds without the option still read the file.
+  if (options.positive_weight != 1.0) recorded["positive_weight"] = options.positive_weight;
+  return recorded;
 }
 
 }  // namespace affmap::gbt

@@ -13,7 +13,6 @@ using classifier::Refuse;
 using nlohmann::json;
 
 constexpr int kMaxIterationsLimit = 1000;
-constexpr double kMaxPositiveWeight = 100;
 constexpr double kUnbounded = std::numeric_limits<double>::infinity();
 
 /// Applies one option key; false with an error for a bad value or an unknown key.
@@ -24,8 +23,8 @@ bool ApplyFitOption(const std::string& key, const json& value, FitOptions* optio
     return ReadBoundedNumber(value, key, 0, true, kUnbounded, &options->gradient_tolerance, error);
   }
   if (key == "positive_weight") {
-    return ReadBoundedNumber(value, key, 0, true, kMaxPositiveWeight, &options->positive_weight,
-                             error);
+    return ReadBoundedNumber(value, key, 0, true, classifier::kMaxPositiveWeight,
+                             &options->positive_weight, error);
   }
   if (key == "balance_classes") {
     if (!value.is_boolean()) return Refuse(error, "option balance_classes must be true or false");
@@ -57,11 +56,13 @@ bool ParseFitOptions(const json& object, const FitOptions& base, FitOptions* out
 }
 
 nlohmann::json FitOptionsToJson(const FitOptions& options) {
-  return {{"l2", options.l2},
-          {"balance_classes", options.balance_classes},
-          {"positive_weight", options.positive_weight},
-          {"max_iterations", options.max_iterations},
-          {"gradient_tolerance", options.gradient_tolerance}};
+  nlohmann::json recorded = {{"l2", options.l2},
+                             {"balance_classes", options.balance_classes},
+                             {"max_iterations", options.max_iterations},
+                             {"gradient_tolerance", options.gradient_tolerance}};
+  // Recorded only when set, so that builds without the option still read the file.
+  if (options.positive_weight != 1.0) recorded["positive_weight"] = options.positive_weight;
+  return recorded;
 }
 
 }  // namespace affmap::logreg

@@ -14,6 +14,10 @@ bool CheckFiniteFeatures(const float* features, size_t rows, size_t cols, std::s
 /// False with the row and label of the first target that is neither 0 nor 1.
 bool CheckBinaryTargets(const uint8_t* targets, size_t rows, size_t num_labels, std::string* error);
 
+/// The largest positive_weight either classifier accepts (the weight of a positive row against a
+/// negative one in training).
+constexpr double kMaxPositiveWeight = 100;
+
 /// Sets error to message and returns false, for one-line refusals.
 bool Refuse(std::string* error, const std::string& message);
 /// Parses JSON text into an object; NULL or empty text is an empty object.

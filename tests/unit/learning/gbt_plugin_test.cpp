@@ -99,6 +99,7 @@ TEST(GbtPluginTest, PositiveWeightScalesThePositivesInThePriorAndTheLoss) {
   ASSERT_FALSE(parameters.is_null()) << classifier.error();
   EXPECT_NEAR(parameters["labels"][0]["base_score"].get<double>(), std::log(0.5), 1e-12);
   const json& tree = parameters["labels"][0]["trees"][0];
+  EXPECT_EQ(tree["feature"], json({0, -1, -1}));
   EXPECT_FLOAT_EQ(tree["threshold"][0].get<float>(), 1.5f);
   EXPECT_FLOAT_EQ(tree["value"][1].get<float>(), -1.5f);
   EXPECT_FLOAT_EQ(tree["value"][2].get<float>(), 3.0f);

@@ -153,8 +153,8 @@ TEST(LogregPluginTest, BalancedClassesRaiseTheRareClassProbability) {
 }
 
 TEST(LogregPluginTest, PositiveWeightMovesTheInterceptToTheWeightedBaseRate) {
-  // A constant feature leaves the intercept alone; it solves sum_i c_i (p - y_i) = 0, so
-  // p = w k / (w k + n - k): one positive in four rows gives 1/4 unweighted and, with the
+  // A constant feature standardises to 0, so only the intercept fits; it solves sum_i c_i (p - y_i)
+  // = 0, so p = w k / (w k + n - k): one positive in four rows gives 1/4 unweighted and, with the
   // positive weighted 3, 3 / (3 + 3) = 1/2 (intercept 0).
   const std::vector<float> x = {5, 5, 5, 5};
   const std::vector<uint8_t> y = {0, 0, 0, 1};
