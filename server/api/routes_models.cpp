@@ -45,6 +45,8 @@ Result<TrainRequest> TrainRequestOf(const nlohmann::json& body) {
   }
   request.folds = body.value("folds", 4);
   request.l2 = body.value("l2", 1.0);
+  request.options = body.value("options", nlohmann::json::object());
+  if (body.contains("l2")) request.options["l2"] = request.l2;  // as --l2 on top of --options
   request.classifier = body.value("classifier", request.classifier);
   request.activate = body.value("activate", false);
   return request;

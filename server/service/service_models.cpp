@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "grouping/entropy.h"
+#include "learning/classifier.h"
 #include "learning/cross_validation.h"
 #include "learning/metrics.h"
 #include "pipeline/labelled_rows.h"
@@ -33,6 +34,26 @@ Eigen::MatrixXf ToMatrix(const std::vector<std::vector<float>>& rows, size_t col
   return m;
 }
 
+/// The options the classifier trains with: the request's, "l2" from request.l2 unless they set it.
+nlohmann::json TrainingOptions(const TrainRequest& request) {
+  nlohmann::json options = request.options;
+  if (!options.contains("l2")) options["l2"] = request.l2;
+  return options;
+}
+
+/// Ok when the classifier plugin accepts options; its refusal otherwise. Only the plugin knows
+/// its keys and ranges, so it trains once on two rows (every label negative, then positive):
+/// a bad option is refused before any job is queued, not when the job gets to it.
+Status CheckTrainingOptions(const affmap_plugin_descriptor* descriptor,
+                            const nlohmann::json& options) {
+  if (!options.is_object()) return Status(ErrorCode::kInvalidArgument, "options must be an object");
+  auto classifier = Classifier::Create(descriptor);
+  if (!classifier.ok()) return classifier.status();
+  LabelTruth positive{};
+  positive.fill(true);
+  return classifier->Train(std::vector<float>{0.f, 1.f}, 1, {LabelTruth{}, positive}, options);
+}
+
 }  // namespace
 
 Result<std::vector<store::ModelRecord>> AffmapService::ListModels() const {
@@ -55,17 +76,21 @@ Result<int64_t> AffmapService::StartTraining(const TrainRequest& request) {
                   "no classifier plugin named '" + request.classifier +
                       "' (classifier_logreg and classifier_gbt are built in)");
   }
+  if (Status checked =
+          CheckTrainingOptions(runtime_->Classifier(request.classifier), TrainingOptions(request));
+      !checked.ok()) {
+    return checked;
+  }
   store::JobRecord job;
   job.kind = "train";
   job.state = "queued";
   job.message = "waiting for the training worker";
-  job.params_json = nlohmann::json{{"name", request.name},
-                                   {"maps", request.maps},
-                                   {"folds", request.folds},
-                                   {"l2", request.l2},
-                                   {"classifier", request.classifier},
-                                   {"activate", request.activate}}
-                        .dump();
+  job.params_json =
+      nlohmann::json{{"name", request.name},        {"maps", request.maps},
+                     {"folds", request.folds},      {"l2", request.l2},
+                     {"options", request.options},  {"classifier", request.classifier},
+                     {"activate", request.activate}}
+          .dump();
   job.created_at = job.updated_at = store::NowRfc3339();
   auto id = store_->InsertJob(job);
   if (!id.ok()) return id.status();
@@ -158,7 +183,7 @@ void AffmapService::RunTraining(int64_t job_id, TrainRequest request) {
                            " labelled segments: at least 10 are needed to train"));
   }
   const Eigen::MatrixXf features = ToMatrix(rows.features, cols);
-  const nlohmann::json options = {{"l2", request.l2}};
+  const nlohmann::json options = TrainingOptions(request);
   nlohmann::json table2 = nullptr;
   std::set<int> groups(rows.group.begin(), rows.group.end());
   groups.erase(kTrainOnlyGroup);  // train-only rows are no cross-validation group

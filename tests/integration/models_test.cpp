@@ -65,13 +65,21 @@ TEST_F(ModelsTest, BadTrainingRequests) {
                       422, "invalid_value"));
   EXPECT_TRUE(IsError(PostModel(R"({"synthetic_seeds": "1", "classifier": "Bad Name"})"), 400,
                       "bad_request"));
+  EXPECT_TRUE(IsError(PostModel(R"({"synthetic_seeds": "1", "options": 5})"), 400, "bad_request"));
+  // The plugin judges its own options before any job starts, naming the key.
+  auto bad_weight = PostModel(
+      R"({"synthetic_seeds": "1", "classifier": "classifier_gbt", "options": {"positive_weight": 0}})");
+  EXPECT_TRUE(IsError(bad_weight, 422, "invalid_value"));
+  EXPECT_NE(bad_weight->body.find("positive_weight"), std::string::npos) << bad_weight->body;
+  EXPECT_TRUE(IsError(PostModel(R"({"synthetic_seeds": "1", "options": {"lambda": 1}})"), 422,
+                      "invalid_value"));
 }
 
 // The boosted trees plugin trains through the same job and its model is used for uploads.
 TEST_F(ModelsTest, TrainsAndActivatesTheBoostedTreesClassifier) {
   auto post = PostModel(
       R"({"name": "trees", "synthetic_seeds": "3", "folds": 2, "classifier": "classifier_gbt",
-          "activate": true})");
+          "options": {"num_trees": 40, "positive_weight": 0.7}, "activate": true})");
   ASSERT_TRUE(IsJson(post, 202, "job_accepted.schema.json"));
   const json done = WaitForJob(BodyJson(post)["job"]["id"]);
   ASSERT_EQ(done["state"], "succeeded") << done.dump();
