@@ -46,7 +46,6 @@ nlohmann::json TrainingOptions(const TrainRequest& request) {
 /// a bad option is refused before any job is queued, not when the job gets to it.
 Status CheckTrainingOptions(const affmap_plugin_descriptor* descriptor,
                             const nlohmann::json& options) {
-  if (!options.is_object()) return Status(ErrorCode::kInvalidArgument, "options must be an object");
   auto classifier = Classifier::Create(descriptor);
   if (!classifier.ok()) return classifier.status();
   LabelTruth positive{};
@@ -85,12 +84,13 @@ Result<int64_t> AffmapService::StartTraining(const TrainRequest& request) {
   job.kind = "train";
   job.state = "queued";
   job.message = "waiting for the training worker";
-  job.params_json =
-      nlohmann::json{{"name", request.name},        {"maps", request.maps},
-                     {"folds", request.folds},      {"l2", request.l2},
-                     {"options", request.options},  {"classifier", request.classifier},
-                     {"activate", request.activate}}
-          .dump();
+  job.params_json = nlohmann::json{{"name", request.name},
+                                   {"maps", request.maps},
+                                   {"folds", request.folds},
+                                   {"options", TrainingOptions(request)},
+                                   {"classifier", request.classifier},
+                                   {"activate", request.activate}}
+                        .dump();
   job.created_at = job.updated_at = store::NowRfc3339();
   auto id = store_->InsertJob(job);
   if (!id.ok()) return id.status();

@@ -69,6 +69,7 @@ TEST_F(ModelsTest, BadTrainingRequests) {
   // The plugin judges its own options before any job starts, naming the key.
   auto bad_weight = PostModel(
       R"({"synthetic_seeds": "1", "classifier": "classifier_gbt", "options": {"positive_weight": 0}})");
+  ASSERT_TRUE(bad_weight);
   EXPECT_TRUE(IsError(bad_weight, 422, "invalid_value"));
   EXPECT_NE(bad_weight->body.find("positive_weight"), std::string::npos) << bad_weight->body;
   EXPECT_TRUE(IsError(PostModel(R"({"synthetic_seeds": "1", "options": {"lambda": 1}})"), 422,
