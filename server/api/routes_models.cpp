@@ -44,9 +44,12 @@ Result<TrainRequest> TrainRequestOf(const nlohmann::json& body) {
     return Status(ErrorCode::kInvalidValue, "give 'maps' (labelled segments), 'synthetic_seeds' or both");
   }
   request.folds = body.value("folds", 4);
-  request.l2 = body.value("l2", 1.0);
   request.options = body.value("options", nlohmann::json::object());
-  if (body.contains("l2")) request.options["l2"] = request.l2;  // as --l2 on top of --options
+  if (body.contains("l2")) {
+    request.options["l2"] = body["l2"];  // as --l2 on top of --options
+  } else if (!request.options.contains("l2")) {
+    request.options["l2"] = 1.0;  // the API's default
+  }
   request.classifier = body.value("classifier", request.classifier);
   request.activate = body.value("activate", false);
   return request;

@@ -60,9 +60,8 @@ struct TrainRequest {
   bool use_labelled = false;      ///< true when "maps" was given
   std::optional<std::pair<uint64_t, uint64_t>> synthetic_seeds;  ///< generated scenes
   int folds = 4;
-  double l2 = 1.0;  ///< used when options holds no "l2"
-  /// The classifier plugin's own training options (`affmap train --options`; a JSON object),
-  /// checked by the plugin before any job starts.
+  /// The classifier plugin's own training options (`affmap train --options`; a JSON object, "l2"
+  /// included), checked by the plugin before any job starts.
   nlohmann::json options = nlohmann::json::object();
   std::string classifier = "classifier_logreg";  ///< the classifier plugin to train
   bool activate = false;

@@ -34,13 +34,6 @@ Eigen::MatrixXf ToMatrix(const std::vector<std::vector<float>>& rows, size_t col
   return m;
 }
 
-/// The options the classifier trains with: the request's, "l2" from request.l2 unless they set it.
-nlohmann::json TrainingOptions(const TrainRequest& request) {
-  nlohmann::json options = request.options;
-  if (!options.contains("l2")) options["l2"] = request.l2;
-  return options;
-}
-
 /// Ok when the classifier plugin accepts options; its refusal otherwise. Only the plugin knows
 /// its keys and ranges, so it trains once on two rows (every label negative, then positive):
 /// a bad option is refused before any job is queued, not when the job gets to it.
@@ -76,7 +69,7 @@ Result<int64_t> AffmapService::StartTraining(const TrainRequest& request) {
                       "' (classifier_logreg and classifier_gbt are built in)");
   }
   if (Status checked =
-          CheckTrainingOptions(runtime_->Classifier(request.classifier), TrainingOptions(request));
+          CheckTrainingOptions(runtime_->Classifier(request.classifier), request.options);
       !checked.ok()) {
     return checked;
   }
@@ -87,7 +80,7 @@ Result<int64_t> AffmapService::StartTraining(const TrainRequest& request) {
   job.params_json = nlohmann::json{{"name", request.name},
                                    {"maps", request.maps},
                                    {"folds", request.folds},
-                                   {"options", TrainingOptions(request)},
+                                   {"options", request.options},
                                    {"classifier", request.classifier},
                                    {"activate", request.activate}}
                         .dump();
@@ -183,7 +176,7 @@ void AffmapService::RunTraining(int64_t job_id, TrainRequest request) {
                            " labelled segments: at least 10 are needed to train"));
   }
   const Eigen::MatrixXf features = ToMatrix(rows.features, cols);
-  const nlohmann::json options = TrainingOptions(request);
+  const nlohmann::json& options = request.options;
   nlohmann::json table2 = nullptr;
   std::set<int> groups(rows.group.begin(), rows.group.end());
   groups.erase(kTrainOnlyGroup);  // train-only rows are no cross-validation group
