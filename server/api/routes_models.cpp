@@ -22,8 +22,9 @@ Result<std::pair<uint64_t, uint64_t>> SeedRange(const std::string& text) {
   if (first.empty() || last.empty() || ea != std::errc() || eb != std::errc() ||
       pa != first.data() + first.size() || pb != last.data() + last.size() || a < 1 || b < a ||
       b - a >= 200) {
-    return Status(ErrorCode::kInvalidValue,
-                  "synthetic_seeds must be 'first-last' with 1 <= first <= last, at most 200 seeds");
+    return Status(
+        ErrorCode::kInvalidValue,
+        "synthetic_seeds must be 'first-last' with 1 <= first <= last, at most 200 seeds");
   }
   return std::make_pair(a, b);
 }
@@ -41,7 +42,8 @@ Result<TrainRequest> TrainRequestOf(const nlohmann::json& body) {
     request.synthetic_seeds = *seeds;
   }
   if (!request.use_labelled && !request.synthetic_seeds) {
-    return Status(ErrorCode::kInvalidValue, "give 'maps' (labelled segments), 'synthetic_seeds' or both");
+    return Status(ErrorCode::kInvalidValue,
+                  "give 'maps' (labelled segments), 'synthetic_seeds' or both");
   }
   request.folds = body.value("folds", 4);
   request.options = body.value("options", nlohmann::json::object());
@@ -59,6 +61,11 @@ nlohmann::json FullModelJson(const store::ModelRecord& record, int64_t active_id
   nlohmann::json json = ModelJson(record, record.id == active_id);
   if (auto file = ParseModelFile(record.model_json); file.ok()) {
     json["feature_names"] = file->feature_names;
+    // Both built-in classifiers record their options there; another plugin may not.
+    const auto options = file->parameters.find("options");
+    json["training_options"] = options != file->parameters.end() && options->is_object()
+                                   ? *options
+                                   : nlohmann::json(nullptr);
   }
   return json;
 }
@@ -108,9 +115,10 @@ void ApiServer::RegisterModelRoutes() {
           if (Failed(res, rescored.status())) return;
           auto model = service_.GetModel(*id);
           if (Failed(res, model.status())) return;
-          WriteJson(res, 200,
-                    nlohmann::json{{"model", ModelJson(*model, true)}, {"rescored_segments", *rescored}}
-                        .dump());
+          WriteJson(
+              res, 200,
+              nlohmann::json{{"model", ModelJson(*model, true)}, {"rescored_segments", *rescored}}
+                  .dump());
         });
   Route("GET", "/v1/jobs/([^/]+)", "job", Role::kAdmin, [this](const auto& req, auto& res) {
     if (Failed(res, CheckParams(req, {}))) return;

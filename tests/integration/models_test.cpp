@@ -61,8 +61,8 @@ TEST_F(ModelsTest, BadTrainingRequests) {
   EXPECT_TRUE(IsErrorAmong(PostModel("{}"), {400, 422}));  // no source
   EXPECT_TRUE(IsErrorAmong(PostModel(R"({"synthetic_seeds": "banana"})"), {400, 422}));
   EXPECT_TRUE(IsError(PostModel(R"({"maps": ["no-such-map"]})"), 404, "not_found"));
-  EXPECT_TRUE(IsError(PostModel(R"({"synthetic_seeds": "1", "classifier": "classifier_svm"})"),
-                      422, "invalid_value"));
+  EXPECT_TRUE(IsError(PostModel(R"({"synthetic_seeds": "1", "classifier": "classifier_svm"})"), 422,
+                      "invalid_value"));
   EXPECT_TRUE(IsError(PostModel(R"({"synthetic_seeds": "1", "classifier": "Bad Name"})"), 400,
                       "bad_request"));
   EXPECT_TRUE(IsError(PostModel(R"({"synthetic_seeds": "1", "options": 5})"), 400, "bad_request"));
@@ -88,6 +88,8 @@ TEST_F(ModelsTest, TrainsAndActivatesTheBoostedTreesClassifier) {
   const json model = BodyJson(client_->Get(("/v1/models/" + std::to_string(trained)).c_str()));
   EXPECT_EQ(model["classifier"], "classifier_gbt") << model.dump();
   EXPECT_TRUE(model["active"].get<bool>());
+  EXPECT_EQ(model["training_options"]["num_trees"], 40) << model.dump();
+  EXPECT_EQ(model["training_options"]["positive_weight"], 0.7) << model.dump();
   const json segments = UploadBoxScene("trees");
   ASSERT_FALSE(segments["segments"].empty());
   const json models = BodyJson(client_->Get("/v1/models"));

@@ -488,6 +488,7 @@ async function runChecks(context, url, api, scene) {
     await page.fill('#train-name', 'web test');
     await page.fill('#train-seeds', '1-2');
     await page.fill('#train-folds', '2');
+    await page.fill('#train-options', '{"positive_weight": 0.9}');
     await page.click('#train-btn');
     await page.waitForSelector('#train-job:not([hidden]) #train-progress', { timeout: TIMEOUT_MS });
     await page.waitForFunction(() => ['succeeded', 'failed'].includes(document.getElementById('train-job').dataset.state),
@@ -502,10 +503,13 @@ async function runChecks(context, url, api, scene) {
     const models = await api('GET', '/v1/models');
     trainedId = models.models.find((m) => m.name === 'web test')?.id;
     assert(trainedId, 'the server has no model "web test"');
+    const detail = await api('GET', `/v1/models/${trainedId}`);
+    assert(detail.training_options?.positive_weight === 0.9,
+      `the options were not trained with: ${JSON.stringify(detail.training_options)}`);
     await page.waitForSelector(`.model-card[data-id="${trainedId}"]`);
     await page.waitForFunction(() => document.querySelectorAll('#compare-view .compare-table tr.label-row').length === 6);
     await shot(page, 'models.png');
-    return `job states seen: ${job.seen}; model #${trainedId}`;
+    return `job states seen: ${job.seen}; model #${trainedId} trained with positive_weight 0.9`;
   });
 
   await check('activating a model through the page', async () => {
@@ -533,6 +537,27 @@ async function runChecks(context, url, api, scene) {
   });
   // From here on, the role probes answer 403 by design: the browser logs those.
   watchConsole = false;
+
+  await check('training options the page or the server refuses are named (the 422 is logged by design)', async () => {
+    await page.click('.tabs button[data-tab="models"]');
+    await page.waitForSelector('.model-card', { timeout: TIMEOUT_MS });
+    const lastError = (pattern) => page.waitForFunction((source) => {
+      const errors = document.querySelectorAll('.message.error');
+      return errors.length > 0 && new RegExp(source).test(errors[errors.length - 1].textContent);
+    }, pattern, { timeout: TIMEOUT_MS });
+    await page.fill('#train-seeds', '1-2');
+    const jobBefore = await page.textContent('#train-message');
+    await page.fill('#train-options', '{"positive_weight": ');
+    await page.click('#train-btn');
+    await lastError('training: options are not JSON');
+    await page.fill('#train-options', '{"positive_weight": 0}');
+    await page.click('#train-btn');
+    await lastError('422.*positive_weight');
+    const jobAfter = await page.textContent('#train-message');
+    assert(jobAfter === jobBefore, `a refused training shows a job: "${jobAfter}"`);
+    await page.fill('#train-options', '');
+    return 'bad JSON named on the page; positive_weight 0 refused by the server (422)';
+  });
 
   await check('a read-only token hides the editing controls', async () => {
     await useToken(page, TOKENS.read, 'read');

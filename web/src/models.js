@@ -89,6 +89,9 @@ export function initModelsTab(api, onActivated) {
     if (seeds) body.synthetic_seeds = seeds;
     if (folds) body.folds = Number(folds);
     if (l2 !== '') body.l2 = Number(l2);
+    const options = parseOptions(document.getElementById('train-options').value);
+    if (options instanceof Error) return showError(options, 'training');
+    if (options) body.options = options;
     body.classifier = document.getElementById('train-classifier').value;
     if (document.getElementById('train-use-map').checked && state.map) body.maps = [state.map];
     if (document.getElementById('train-activate').checked) body.activate = true;
@@ -157,4 +160,22 @@ async function follow(api, job) {
     show(current);
   }
   return current;
+}
+
+/**
+ * The training form's options text as an object: null when blank, an Error naming the problem
+ * when it is not a JSON object (the server judges the keys and values).
+ */
+function parseOptions(text) {
+  if (text.trim() === '') return null;
+  let value;
+  try {
+    value = JSON.parse(text);
+  } catch (err) {
+    return new Error(`options are not JSON: ${err.message}`);
+  }
+  if (value === null || typeof value !== 'object' || Array.isArray(value)) {
+    return new Error('options must be a JSON object, e.g. {"positive_weight": 0.7}');
+  }
+  return value;
 }

@@ -25,14 +25,10 @@ inline json LabelsExample() {
 }
 
 inline json MapExample() {
-  return {{"name", "office"},
-          {"num_scans", 2},
-          {"num_segments", 31},
-          {"num_objects", 12},
-          {"octree_pending_scans", 0},
-          {"resolution_m", 0.05},
-          {"max_range_m", 5},
-          {"created_at", "2026-12-12T01:02:03Z"}};
+  return {{"name", "office"},          {"num_scans", 2},
+          {"num_segments", 31},        {"num_objects", 12},
+          {"octree_pending_scans", 0}, {"resolution_m", 0.05},
+          {"max_range_m", 5},          {"created_at", "2026-12-12T01:02:03Z"}};
 }
 
 inline json ScanExample() {
@@ -151,6 +147,7 @@ inline std::vector<ResponseCase> ResponseCases() {
   segment_detail["features"] = {{"height_m", 0.4}, {"planarity", nullptr}};
   json model_detail = ModelExample();
   model_detail["feature_names"] = {"height_m", "planarity"};
+  model_detail["training_options"] = {{"l2", 1.0}, {"positive_weight", 0.7}};
   json failed_job = JobExample();
   failed_job["state"] = "failed";
   failed_job["result"] = nullptr;
@@ -309,6 +306,8 @@ inline std::vector<ResponseCase> ResponseCases() {
        "models[0].source: must be one of embedded, trained, file"},
       {"model_detail.schema.json", model_detail, "/feature_names", nullptr, true,
        "(root): missing required field 'feature_names'"},
+      {"model_detail.schema.json", model_detail, "/training_options", json::array(), false,
+       "training_options: expected object or null, got array"},
       {"model_activated.schema.json",
        {{"model", ModelExample()}, {"rescored_segments", 31}},
        "/model/metrics/average/recall",
