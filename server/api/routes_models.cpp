@@ -57,10 +57,11 @@ Result<TrainRequest> TrainRequestOf(const nlohmann::json& body) {
   return request;
 }
 
-nlohmann::json FullModelJson(const store::ModelRecord& record, int64_t active_id) {
-  nlohmann::json json = ModelJson(record, record.id == active_id);
+nlohmann::json FullModelJson(const store::ModelRecord& record, const AffmapService& service) {
+  nlohmann::json json = ModelJson(record, record.id == service.ActiveModelId());
   if (auto file = ParseModelFile(record.model_json); file.ok()) {
     json["feature_names"] = file->feature_names;
+    json["pipeline_differences"] = service.PipelineDifferencesOf(*file);
     // Both built-in classifiers record their options there; another plugin may not.
     const auto options = file->parameters.find("options");
     json["training_options"] = options != file->parameters.end() && options->is_object()
@@ -104,7 +105,7 @@ void ApiServer::RegisterModelRoutes() {
     if (Failed(res, id.status())) return;
     auto model = service_.GetModel(*id);
     if (Failed(res, model.status())) return;
-    WriteJson(res, 200, FullModelJson(*model, service_.ActiveModelId()).dump());
+    WriteJson(res, 200, FullModelJson(*model, service_).dump());
   });
   Route("POST", "/v1/models/([^/]+)/activate", "model_activate", Role::kAdmin,
         [this](const auto& req, auto& res) {

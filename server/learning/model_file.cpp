@@ -141,6 +141,8 @@ Status ReadResults(const json& j, ModelFile* model) {
   model->parameters = j.at("parameters");
   model->metrics = j.value("metrics", json::object());
   if (!model->metrics.is_object()) return MissingOrMistyped("metrics", "an object");
+  model->pipeline = j.value("pipeline", json::object());
+  if (!model->pipeline.is_object()) return MissingOrMistyped("pipeline", "an object");
   return Status::Ok();
 }
 
@@ -159,7 +161,8 @@ nlohmann::json ModelFileToJson(const ModelFile& model) {
             {"segments", model.training.segments},
             {"created_at", model.training.created_at}}},
           {"metrics", model.metrics},
-          {"parameters", model.parameters}};
+          {"parameters", model.parameters},
+          {"pipeline", model.pipeline}};
 }
 
 Result<ModelFile> ModelFileFromJson(const nlohmann::json& model_json) {

@@ -36,6 +36,8 @@ struct ModelFile {
   ModelTrainingInfo training;
   nlohmann::json metrics = nlohmann::json::object();     ///< Table2ToJson of the evaluation, or {}
   nlohmann::json parameters = nlohmann::json::object();  ///< the classifier plugin's own object
+  /// The pipeline it was trained under (pipeline_record.h), {} in files that predate it.
+  nlohmann::json pipeline = nlohmann::json::object();
 };
 
 /// The model file as JSON.

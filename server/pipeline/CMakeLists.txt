@@ -12,6 +12,7 @@ add_library(affmap_pipeline STATIC
   segmentation_quality.cpp
   grouping_rows.cpp
   pipeline_config_json.cpp
+  pipeline_record.cpp
   scene_prediction.cpp
   view_pipeline.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/embedded_model.cpp

@@ -53,6 +53,15 @@ Status ReadSegmentation(const nlohmann::json& j, SegmentationConfig& config) {
 
 }  // namespace
 
+nlohmann::json SegmentationRecord(const SegmentationConfig& config) {
+  nlohmann::json record = nlohmann::json::object();
+  for (const SegmentationKey& key : kSegmentationKeys) {
+    record[key.name] =
+        key.integer ? nlohmann::json(config.*(key.integer)) : nlohmann::json(config.*(key.number));
+  }
+  return record;
+}
+
 Result<PipelineConfig> PipelineConfigFromJson(const nlohmann::json& j) {
   PipelineConfig config;
   if (!j.is_object())

@@ -38,6 +38,9 @@ struct PipelineConfig {
 /// errors.
 Result<PipelineConfig> PipelineConfigFromJson(const nlohmann::json& json);
 
+/// Every segmentation setting the config JSON takes (threads aside), by its key.
+nlohmann::json SegmentationRecord(const SegmentationConfig& config);
+
 /// Finds a feature plugin's descriptor by name (nullptr when there is none).
 using FeaturePluginLookup = std::function<const affmap_plugin_descriptor*(const std::string&)>;
 

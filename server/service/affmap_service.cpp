@@ -15,8 +15,8 @@ Result<std::unique_ptr<AffmapService>> AffmapService::Open(const ServiceConfig& 
   std::error_code error;
   std::filesystem::create_directories(config.data_dir, error);
   if (error) {
-    return Status(ErrorCode::kIo, "cannot create data folder " + config.data_dir + ": " +
-                                      error.message());
+    return Status(ErrorCode::kIo,
+                  "cannot create data folder " + config.data_dir + ": " + error.message());
   }
   store::StoreConfig store_config;
   store_config.path = (std::filesystem::path(config.data_dir) / "affmap.db").string();
@@ -60,6 +60,7 @@ Status AffmapService::LoadInitialModel() {
     if (!file.ok()) return file.status();
     auto model = runtime_->LoadModel(*file);
     if (model.ok()) {
+      LogPipelineDifferences("stored active model " + std::to_string(*active_id), *file);
       runtime_->Activate(*active_id, std::move(model).value());
       return Status::Ok();
     }
@@ -72,10 +73,13 @@ Status AffmapService::LoadInitialModel() {
   if (!file.ok()) return file.status();
   auto model = runtime_->LoadModel(*file);
   if (!model.ok()) {
-    return Status(model.status().code(), "model " + config_.model + ": " + model.status().message());
+    return Status(model.status().code(),
+                  "model " + config_.model + ": " + model.status().message());
   }
+  LogPipelineDifferences("model " + config_.model, *file);
   store::ModelRecord record;
-  record.name = embedded ? "embedded default" : std::filesystem::path(config_.model).filename().string();
+  record.name =
+      embedded ? "embedded default" : std::filesystem::path(config_.model).filename().string();
   record.source = embedded ? "embedded" : "file";
   record.model_json = ModelFileToString(*file);
   if (file->metrics.contains("cross_validation")) {
@@ -94,7 +98,8 @@ Status AffmapService::LoadMaps() {
   if (!maps.ok()) return maps.status();
   for (const store::MapRecord& record : *maps) {
     auto state = internal::LoadMapState(*store_, record, config_);
-    if (!state.ok()) return Status(state.status().code(), "map " + record.name + ": " + state.status().message());
+    if (!state.ok())
+      return Status(state.status().code(), "map " + record.name + ": " + state.status().message());
     std::shared_ptr<MapState> added = maps_.Add(std::move(state).value());
     if (Status octree = RebuildOctree(*added, added->octree_last_scan_id); !octree.ok()) {
       return octree;

@@ -7,11 +7,10 @@
 #include <cstdint>
 #include <functional>
 #include <memory>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "grouping/kmeans_tree.h"
 #include "service/map_state.h"
@@ -93,8 +92,8 @@ class AffmapService {
   Result<std::string> CloudBinary(const std::string& map, int64_t id, size_t max_points) const;
   Status DeleteScan(const std::string& map, int64_t id);
 
-  Result<std::vector<SegmentSummary>> Segments(const std::string& map,
-                                               const SegmentFilter& filter, int64_t* total) const;
+  Result<std::vector<SegmentSummary>> Segments(const std::string& map, const SegmentFilter& filter,
+                                               int64_t* total) const;
   Result<SegmentDetail> Segment(const std::string& map, int64_t id) const;
   /// Labels a segment, or its whole object; returns the ids labelled.
   Result<std::vector<int64_t>> PutLabels(const std::string& map, int64_t segment_id,
@@ -123,6 +122,9 @@ class AffmapService {
   /// Makes a stored model active and re-scores every stored segment; returns their count.
   Result<size_t> ActivateModel(int64_t id);
   int64_t ActiveModelId() const;
+  /// The settings in which the pipeline a model was trained under differs from this server's
+  /// (PipelineDifferences); empty when they agree or the model file predates the record.
+  std::vector<std::string> PipelineDifferencesOf(const ModelFile& model) const;
 
   const std::vector<PluginInfo>& Plugins() const { return plugins_->plugins(); }
   const std::vector<std::string>& FeatureNames() const;
@@ -147,6 +149,9 @@ class AffmapService {
   static constexpr int kMinScansPerOctreeSnapshot = 20;
   static constexpr size_t kOctreeBytesPerSnapshotScan = 2u << 20;
   Status LoadInitialModel();
+  /// Logs each setting of the pipeline the model (named by what) was trained under that differs
+  /// from this server's.
+  void LogPipelineDifferences(const std::string& what, const ModelFile& model) const;
   Status LoadMaps();
   Result<std::shared_ptr<MapState>> MapOrError(const std::string& map) const;
   Result<std::shared_ptr<MapState>> EnsureMapState(const std::string& name);

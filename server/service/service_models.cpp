@@ -11,6 +11,7 @@
 #include "learning/cross_validation.h"
 #include "learning/metrics.h"
 #include "pipeline/labelled_rows.h"
+#include "pipeline/pipeline_record.h"
 #include "service/service_internal.h"
 #include "store/clock.h"
 #include "synth/generator.h"
@@ -57,6 +58,17 @@ Result<store::ModelRecord> AffmapService::GetModel(int64_t id) const {
 }
 
 Result<store::JobRecord> AffmapService::GetJob(int64_t id) const { return store_->GetJob(id); }
+
+std::vector<std::string> AffmapService::PipelineDifferencesOf(const ModelFile& model) const {
+  return PipelineDifferences(model, runtime_->options().pipeline);
+}
+
+void AffmapService::LogPipelineDifferences(const std::string& what, const ModelFile& model) const {
+  for (const std::string& line : PipelineDifferencesOf(model)) {
+    std::fprintf(stderr, "affmapd: warning: %s was trained under another pipeline: %s\n",
+                 what.c_str(), line.c_str());
+  }
+}
 
 Result<int64_t> AffmapService::StartTraining(const TrainRequest& request) {
   if (draining_) return Status(ErrorCode::kUnavailable, "the server is shutting down");
@@ -202,6 +214,7 @@ void AffmapService::RunTraining(int64_t job_id, TrainRequest request) {
   file.training.segments = rows.truth.size();
   file.training.created_at = CurrentUtcTimestamp();
   file.parameters = classifier->parameters();
+  file.pipeline = PipelineRecord(runtime_->options().pipeline);
   if (!table2.is_null()) file.metrics = {{"cross_validation", table2}, {"folds", request.folds}};
   store::ModelRecord record;
   record.name = request.name.empty() ? "model of job " + std::to_string(job_id) : request.name;
@@ -230,6 +243,7 @@ Result<size_t> AffmapService::ActivateModel(int64_t id) {
         ErrorCode::kConflict,
         "model " + std::to_string(id) + " does not fit this pipeline: " + model.status().message());
   }
+  LogPipelineDifferences("model " + std::to_string(id), *file);
   auto all = store_->AllSegmentFeatures();
   if (!all.ok()) return all.status();
   const size_t cols = FeatureNames().size();

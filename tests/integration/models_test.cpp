@@ -90,6 +90,7 @@ TEST_F(ModelsTest, TrainsAndActivatesTheBoostedTreesClassifier) {
   EXPECT_TRUE(model["active"].get<bool>());
   EXPECT_EQ(model["training_options"]["num_trees"], 40) << model.dump();
   EXPECT_EQ(model["training_options"]["positive_weight"], 0.7) << model.dump();
+  EXPECT_EQ(model["pipeline_differences"], json::array()) << model.dump();
   const json segments = UploadBoxScene("trees");
   ASSERT_FALSE(segments["segments"].empty());
   const json models = BodyJson(client_->Get("/v1/models"));
@@ -99,6 +100,27 @@ TEST_F(ModelsTest, TrainsAndActivatesTheBoostedTreesClassifier) {
                               "application/json");
     EXPECT_TRUE(IsJson(back, 200, "model_activated.schema.json"));
   }
+}
+
+// A model trained under another pipeline configuration still loads, and says where it differs:
+// in the model's detail and in the server's log.
+TEST(ModelPipelineTest, AServerUnderAnotherGroupingNamesTheDifference) {
+  if (auto missing = MissingBinaryMessage(); !missing.empty()) GTEST_FAIL() << missing;
+  ServerProcess process;
+  ServerOptions options;
+  options.config_json = R"({"pipeline": {"features_context": {"grouping": "rules"}}})";
+  const StartResult started = process.Start(options);
+  ASSERT_TRUE(started.serving) << started.message;
+  auto client = process.Client();
+  const json models = BodyJson(client->Get("/v1/models"));
+  const json model = BodyJson(client->Get(("/v1/models/" + models["active"].dump()).c_str()));
+  const std::string line =
+      "features_context.grouping: trained with its default, this run uses \"rules\"";
+  EXPECT_EQ(model["pipeline_differences"], json::array({line})) << model.dump();
+  EXPECT_EQ(process.Stop(), 0);
+  EXPECT_NE(process.StderrText().find("was trained under another pipeline: " + line),
+            std::string::npos)
+      << process.StderrText();
 }
 
 TEST_F(ModelsTest, TrainActivateRescore) {

@@ -62,6 +62,7 @@ int RunDemo(const Args& args) {
   auto model_file = LoadModelOrDefault(parsed->value("model"));
   if (!model_file.ok()) return Failure("demo", model_file.status());
   ScenePredictionOptions options;
+  WarnPipelineDifferences("demo", *model_file, options.pipeline);
   auto extractor = BuiltinFeatureExtractor(options.pipeline);
   if (!extractor.ok()) return Failure("demo", extractor.status());
   auto model = AffordanceModel::Create(*model_file, extractor->feature_names());

@@ -20,6 +20,7 @@ int RunEval(const Args& args) {
   if (!model_file.ok()) return Failure("eval", model_file.status());
   auto config = LoadPipelineConfig(*parsed);
   if (!config.ok()) return Failure("eval", config.status());
+  WarnPipelineDifferences("eval", *model_file, *config);
   auto folders = FindSceneFolders(std::vector<std::filesystem::path>(scenes.begin(), scenes.end()));
   if (!folders.ok()) return Failure("eval", folders.status());
   auto evaluation = EvaluateModel(*folders, *model_file, *config, std::cerr);

@@ -16,8 +16,9 @@ Result<ModelFile> LoadModelOrDefault(const std::optional<std::string>& path) {
 
 int RunPredict(const Args& args) {
   const char* usage =
-      "affmap predict --scene DIR [--model MODEL] --out FILE [--entropy paper|bernoulli]";
-  auto parsed = ParsedArgs::Parse(args, {"scene", "model", "out", "entropy"});
+      "affmap predict --scene DIR [--model MODEL] --out FILE [--entropy paper|bernoulli] "
+      "[--config FILE]";
+  auto parsed = ParsedArgs::Parse(args, {"scene", "model", "out", "entropy", "config"});
   if (!parsed.ok()) return UsageError("predict", parsed.status().message(), usage);
   const auto scene_dir = parsed->value("scene");
   const auto out = parsed->value("out");
@@ -32,6 +33,10 @@ int RunPredict(const Args& args) {
   if (!scene.ok()) return Failure("predict", scene.status());
   auto model_file = LoadModelOrDefault(parsed->value("model"));
   if (!model_file.ok()) return Failure("predict", model_file.status());
+  auto config = LoadPipelineConfig(*parsed);
+  if (!config.ok()) return Failure("predict", config.status());
+  options.pipeline = *config;
+  WarnPipelineDifferences("predict", *model_file, options.pipeline);
   auto extractor = BuiltinFeatureExtractor(options.pipeline);
   if (!extractor.ok()) return Failure("predict", extractor.status());
   auto model = AffordanceModel::Create(*model_file, extractor->feature_names());

@@ -12,6 +12,7 @@
 #include "learning/classifier.h"
 #include "learning/cross_validation.h"
 #include "learning/model_file.h"
+#include "pipeline/pipeline_record.h"
 
 namespace affmap::cli {
 namespace {
@@ -70,7 +71,8 @@ Result<std::vector<std::filesystem::path>> SceneFoldersOf(const std::vector<std:
   return FindSceneFolders({roots.begin(), roots.end()});
 }
 
-ModelFile DescribeModel(const LabelledRows& rows, const Classifier& classifier) {
+ModelFile DescribeModel(const LabelledRows& rows, const Classifier& classifier,
+                        const PipelineConfig& config) {
   ModelFile model;
   model.classifier_name = classifier.name();
   model.classifier_version = classifier.version();
@@ -80,6 +82,7 @@ ModelFile DescribeModel(const LabelledRows& rows, const Classifier& classifier) 
   model.training.segments = rows.truth.size();
   model.training.created_at = CurrentUtcTimestamp();
   model.parameters = classifier.parameters();
+  model.pipeline = PipelineRecord(config);
   return model;
 }
 
@@ -171,7 +174,7 @@ int RunTrain(const Args& args) {
   if (Status trained = classifier->Train(rows->features, rows->truth, *options); !trained.ok()) {
     return Failure("train", trained);
   }
-  ModelFile model = DescribeModel(*rows, *classifier);
+  ModelFile model = DescribeModel(*rows, *classifier, config);
   model.metrics = metrics;
   if (Status saved = SaveModelFile(model, *out); !saved.ok()) return Failure("train", saved);
   std::fprintf(stderr, "model written to %s\n", out->c_str());

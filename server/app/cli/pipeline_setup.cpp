@@ -1,8 +1,11 @@
 #include "app/cli/pipeline_setup.h"
 
+#include <cstdio>
 #include <fstream>
 #include <iostream>
 #include <nlohmann/json.hpp>
+
+#include "pipeline/pipeline_record.h"
 
 namespace affmap::cli {
 
@@ -16,6 +19,17 @@ Result<PipelineConfig> LoadPipelineConfig(const ParsedArgs& args) {
   } catch (const std::exception& error) {
     return Status(ErrorCode::kInvalidArgument, *path + ": " + error.what());
   }
+}
+
+void WarnPipelineDifferences(const char* command, const ModelFile& model,
+                             const PipelineConfig& config) {
+  const std::vector<std::string> differences = PipelineDifferences(model, config);
+  if (differences.empty()) return;
+  std::fprintf(stderr,
+               "affmap %s: warning: the model was trained under another pipeline configuration "
+               "(give its --config):\n",
+               command);
+  for (const std::string& line : differences) std::fprintf(stderr, "  %s\n", line.c_str());
 }
 
 Result<LabelledRows> LoadLabelledRows(const std::vector<std::string>& roots,

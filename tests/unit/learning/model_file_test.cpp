@@ -19,6 +19,7 @@ ModelFile SampleModel() {
   model.training.created_at = "2024-05-01T12:00:00Z";
   model.metrics = {{"average", {{"precision", 0.8}}}};
   model.parameters = {{"model", "logistic_regression"}, {"labels", {1, 2, 3}}};
+  model.pipeline = {{"features_context", {{"grouping", "rules"}}}};
   return model;
 }
 
@@ -35,6 +36,7 @@ void ExpectSameModel(const ModelFile& a, const ModelFile& b) {
   EXPECT_EQ(a.training.created_at, b.training.created_at);
   EXPECT_EQ(a.metrics, b.metrics);
   EXPECT_EQ(a.parameters, b.parameters);
+  EXPECT_EQ(a.pipeline, b.pipeline);
 }
 
 TEST(ModelFileTest, StringRoundTripKeepsEverything) {
@@ -48,6 +50,16 @@ TEST(ModelFileTest, StringRoundTripKeepsEverything) {
   EXPECT_EQ(json["format_version"], 1);
   EXPECT_EQ(json["labels"][5], "graspable");
   EXPECT_EQ(json["robot_profile"]["grip_max_width"], 0.05);
+}
+
+TEST(ModelFileTest, AFileWithoutAPipelineRecordReadsAsEmptyAndABadOneIsRefused) {
+  nlohmann::json json = ModelFileToJson(SampleModel());
+  json.erase("pipeline");
+  auto older = ModelFileFromJson(json);
+  ASSERT_TRUE(older.ok()) << older.status().ToString();
+  EXPECT_TRUE(older->pipeline.empty());
+  json["pipeline"] = "rules";
+  EXPECT_EQ(ModelFileFromJson(json).status().message(), "model file: pipeline must be an object");
 }
 
 TEST(ModelFileTest, FileRoundTripKeepsEverything) {

@@ -148,6 +148,8 @@ inline std::vector<ResponseCase> ResponseCases() {
   json model_detail = ModelExample();
   model_detail["feature_names"] = {"height_m", "planarity"};
   model_detail["training_options"] = {{"l2", 1.0}, {"positive_weight", 0.7}};
+  model_detail["pipeline_differences"] = {
+      "features_context.grouping: trained with \"rules\", this run uses its default"};
   json failed_job = JobExample();
   failed_job["state"] = "failed";
   failed_job["result"] = nullptr;
@@ -308,6 +310,8 @@ inline std::vector<ResponseCase> ResponseCases() {
        "(root): missing required field 'feature_names'"},
       {"model_detail.schema.json", model_detail, "/training_options", json::array(), false,
        "training_options: expected object or null, got array"},
+      {"model_detail.schema.json", model_detail, "/pipeline_differences/0", 3, false,
+       "pipeline_differences[0]: expected string, got integer"},
       {"model_activated.schema.json",
        {{"model", ModelExample()}, {"rescored_segments", 31}},
        "/model/metrics/average/recall",

@@ -1,0 +1,62 @@
+#include "pipeline/pipeline_record.h"
+
+#include <set>
+
+namespace affmap {
+namespace {
+
+using nlohmann::json;
+
+/// A plugin's config text as an object, without the keys that only set thread counts.
+json PluginConfigRecord(const std::string& config_json) {
+  json config = json::parse(config_json, nullptr, /*allow_exceptions=*/false);
+  if (!config.is_object()) return config.is_discarded() ? json(config_json) : config;
+  config.erase("threads");
+  return config;
+}
+
+std::string Describe(const json* value) { return value == nullptr ? "its default" : value->dump(); }
+
+/// Appends the differences of two records below path (objects compared key by key, a key only
+/// one side has against the other's default).
+void Compare(const json* trained, const json* running, const std::string& path,
+             std::vector<std::string>& out) {
+  const bool both_objects =
+      trained != nullptr && running != nullptr && trained->is_object() && running->is_object();
+  if (both_objects) {
+    std::set<std::string> keys;
+    for (const auto& item : trained->items()) keys.insert(item.key());
+    for (const auto& item : running->items()) keys.insert(item.key());
+    for (const std::string& key : keys) {
+      const auto t = trained->find(key);
+      const auto r = running->find(key);
+      Compare(t == trained->end() ? nullptr : &*t, r == running->end() ? nullptr : &*r,
+              path.empty() ? key : path + "." + key, out);
+    }
+    return;
+  }
+  if (trained != nullptr && running != nullptr && *trained == *running) return;
+  out.push_back(path + ": trained with " + Describe(trained) + ", this run uses " +
+                Describe(running));
+}
+
+}  // namespace
+
+nlohmann::json PipelineRecord(const PipelineConfig& config) {
+  return {{"segmentation", SegmentationRecord(config.segmentation)},
+          {"use_color_features", config.use_color_features},
+          {"features_paper", PluginConfigRecord(config.paper_features_json)},
+          {"features_color", PluginConfigRecord(config.color_features_json)},
+          {"features_context", PluginConfigRecord(config.context_features_json)}};
+}
+
+std::vector<std::string> PipelineDifferences(const ModelFile& model,
+                                             const PipelineConfig& running) {
+  std::vector<std::string> differences;
+  if (!model.pipeline.is_object() || model.pipeline.empty()) return differences;
+  const json record = PipelineRecord(running);
+  Compare(&model.pipeline, &record, "", differences);
+  return differences;
+}
+
+}  // namespace affmap

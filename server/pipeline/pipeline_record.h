@@ -1,0 +1,25 @@
+// The record of the pipeline a model was trained under, kept in its model file, so that a model
+// used under another configuration (the rules' grouping instead of the learned one, another
+// segmentation) says so instead of predicting from features whose meaning has moved.
+#pragma once
+
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "learning/model_file.h"
+#include "pipeline/view_pipeline.h"
+
+namespace affmap {
+
+/// What decides the feature values: every segmentation setting, whether colour features are on,
+/// and each feature plugin's config as given ({} for its defaults). Thread counts are left out:
+/// they do not change a result.
+nlohmann::json PipelineRecord(const PipelineConfig& config);
+
+/// One line per setting that differs between a model's record and the running pipeline's,
+/// e.g. `features_context.grouping: trained with "rules", this run uses its default`; empty
+/// when they agree or when the model file predates the record.
+std::vector<std::string> PipelineDifferences(const ModelFile& model, const PipelineConfig& running);
+
+}  // namespace affmap

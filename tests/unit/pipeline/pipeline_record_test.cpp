@@ -1,0 +1,60 @@
+// The pipeline record a model file keeps: what it holds, and the differences a model trained
+// under another configuration reports, by setting.
+#include "pipeline/pipeline_record.h"
+
+#include <gtest/gtest.h>
+
+namespace affmap {
+namespace {
+
+/// A model file trained under config (only its pipeline record matters here).
+ModelFile TrainedUnder(const PipelineConfig& config) {
+  ModelFile model;
+  model.pipeline = PipelineRecord(config);
+  return model;
+}
+
+TEST(PipelineRecordTest, HoldsEverySegmentationSettingAndThePluginConfigsWithoutThreads) {
+  PipelineConfig config;
+  config.context_features_json = R"({"grouping": "rules", "threads": 1})";
+  const nlohmann::json record = PipelineRecord(config);
+  EXPECT_EQ(record["segmentation"]["grid_step_px"], 2);
+  EXPECT_DOUBLE_EQ(record["segmentation"]["smoothness_angle_deg"].get<double>(), 7.0);
+  EXPECT_FALSE(record["segmentation"].contains("threads"));
+  EXPECT_EQ(record["use_color_features"], true);
+  EXPECT_EQ(record["features_paper"], nlohmann::json::object());
+  EXPECT_EQ(record["features_context"], (nlohmann::json{{"grouping", "rules"}}));
+}
+
+TEST(PipelineRecordTest, TheSameConfigurationOrOtherThreadCountsDifferInNothing) {
+  PipelineConfig trained;
+  PipelineConfig running;
+  running.threads = 1;
+  running.segmentation.threads = 1;
+  running.context_features_json = R"({"threads": 4})";
+  EXPECT_TRUE(PipelineDifferences(TrainedUnder(trained), running).empty());
+}
+
+TEST(PipelineRecordTest, NamesEachSettingThatDiffersWithBothValues) {
+  PipelineConfig trained;
+  trained.context_features_json = R"({"grouping": "rules"})";
+  trained.segmentation.smoothness_angle_deg = 5.0;
+  PipelineConfig running;
+  running.use_color_features = false;
+  const std::vector<std::string> differences = PipelineDifferences(TrainedUnder(trained), running);
+  ASSERT_EQ(differences.size(), 3u);
+  EXPECT_EQ(differences[0],
+            "features_context.grouping: trained with \"rules\", this run uses its default");
+  EXPECT_EQ(differences[1],
+            "segmentation.smoothness_angle_deg: trained with 5.0, this run uses 7.0");
+  EXPECT_EQ(differences[2], "use_color_features: trained with true, this run uses false");
+}
+
+TEST(PipelineRecordTest, AModelFileWithoutARecordDiffersInNothing) {
+  PipelineConfig running;
+  running.context_features_json = R"({"grouping": "rules"})";
+  EXPECT_TRUE(PipelineDifferences(ModelFile{}, running).empty());
+}
+
+}  // namespace
+}  // namespace affmap
