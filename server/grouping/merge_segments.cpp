@@ -135,7 +135,7 @@ std::vector<MergedObject> CollectObjects(std::span<const StoredSegment> segments
                                          std::span<const int> component_of, EntropyForm form) {
   std::map<int, std::vector<int>> members_by_component;
   for (std::size_t i = 0; i < segments.size(); ++i) {
-    members_by_component[component_of[i]].push_back(static_cast<int>(i));
+    if (component_of[i] >= 0) members_by_component[component_of[i]].push_back(static_cast<int>(i));
   }
   std::vector<MergedObject> objects;
   for (auto& [component, members] : members_by_component) {

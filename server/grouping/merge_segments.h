@@ -40,7 +40,8 @@ bool PointsWithin(const Eigen::Vector3f& a, const Eigen::Vector3f& b, double pro
 bool AnyPointsWithin(std::span<const Eigen::Vector3f> a, std::span<const Eigen::Vector3f> b,
                      double proximity_squared_m2, int64_t* checks);
 
-/// One object per distinct component_of value: members ascending, ordered by smallest member.
+/// One object per distinct non-negative component_of value: members ascending, ordered by
+/// smallest member. Segments whose component_of is negative are left out.
 std::vector<MergedObject> CollectObjects(std::span<const StoredSegment> segments,
                                          std::span<const int> component_of, EntropyForm form);
 

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <string>
+#include <unordered_set>
 
 namespace affmap {
 
@@ -49,6 +50,19 @@ std::vector<MergedObject> MultiViewMerger::Objects() const {
   std::vector<int> component_of(segments_.size());
   for (std::size_t i = 0; i < segments_.size(); ++i) {
     component_of[i] = components_.Root(static_cast<int>(i));
+  }
+  return CollectObjects(segments_, component_of, options_.entropy_form);
+}
+
+std::vector<MergedObject> MultiViewMerger::ObjectsOfView(int view_index) const {
+  std::vector<int> component_of(segments_.size());
+  std::unordered_set<int> touched;
+  for (std::size_t i = 0; i < segments_.size(); ++i) {
+    component_of[i] = components_.Root(static_cast<int>(i));
+    if (segments_[i].key.view_index == view_index) touched.insert(component_of[i]);
+  }
+  for (int& component : component_of) {
+    if (!touched.contains(component)) component = -1;
   }
   return CollectObjects(segments_, component_of, options_.entropy_form);
 }

@@ -33,6 +33,10 @@ class MultiViewMerger {
 
   /// The objects, ordered by their smallest member key.
   std::vector<MergedObject> Objects() const;
+  /// The objects that hold a segment of the view, as Objects() has them: after AddView, the only
+  /// ones it changed (adding a view only joins objects, so every object it absorbed is now part
+  /// of one of these).
+  std::vector<MergedObject> ObjectsOfView(int view_index) const;
   /// The views present, ascending.
   std::vector<int> Views() const;
   /// Number of stored segments.

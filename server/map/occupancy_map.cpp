@@ -161,7 +161,11 @@ constexpr std::string_view kSnapshotMagic = "affmap-octree 1 ";
 /// children depth first.
 constexpr size_t kSnapshotNodeBytes = sizeof(float) + 1;
 constexpr int kMaxTreeDepth = 16;
-constexpr size_t kMaxSnapshotNodes = 64u << 20;
+/// The most nodes a snapshot the store wrote can hold: a SQLite blob's default limit
+/// (SQLITE_MAX_LENGTH, 1e9 bytes) at kSnapshotNodeBytes per node. The node count is also checked
+/// against the data's length, so this bounds nothing the bytes in memory do not; a lower cap
+/// refused the snapshots of real maps (35 million nodes after 1,640 of bench/scale's scans).
+constexpr size_t kMaxSnapshotNodes = 200'000'000;
 
 /// Walks the node data without recursion before OctoMap's reader (which recurses without a
 /// limit and reads past the end) sees them: exactly num_nodes nodes, none below the leaf level,
@@ -221,7 +225,8 @@ Result<std::unique_ptr<OccupancyMap>> OccupancyMap::FromSnapshot(const Occupancy
       std::istringstream in{std::string(snapshot.substr(newline + 1))};
       impl->tree.readData(in);
       if (!in || impl->tree.size() != num_nodes) {
-        return MapResult(ErrorCode::kInvalidArgument, "octree snapshot: the node data do not parse");
+        return MapResult(ErrorCode::kInvalidArgument,
+                         "octree snapshot: the node data do not parse");
       }
     }
     return std::unique_ptr<OccupancyMap>(new OccupancyMap(std::move(impl)));
@@ -267,9 +272,9 @@ size_t OccupancyMap::NumLeaves() const {
   return impl_->tree.getNumLeafNodes();
 }
 
-size_t OccupancyMap::MemoryBytes() const {
+size_t OccupancyMap::NumNodes() const {
   std::shared_lock lock(impl_->mutex);
-  return impl_->tree.memoryUsage();
+  return impl_->tree.size();
 }
 
 const OccupancyMapConfig& OccupancyMap::config() const { return impl_->config; }

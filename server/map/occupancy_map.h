@@ -8,14 +8,13 @@
 // are snapped to their voxel centres and each end voxel is ray cast once.
 #pragma once
 
+#include <Eigen/Core>
 #include <cstdint>
 #include <memory>
 #include <span>
 #include <string>
 #include <string_view>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "core/status.h"
 
@@ -80,8 +79,8 @@ class OccupancyMap {
   void Clear();
   /// Number of leaf nodes (walks the tree).
   size_t NumLeaves() const;
-  /// The tree's own memory estimate in bytes (walks the tree).
-  size_t MemoryBytes() const;
+  /// Number of nodes, inner and leaf (kept by the tree: constant time).
+  size_t NumNodes() const;
   /// The config the map was made with.
   const OccupancyMapConfig& config() const;
 

@@ -144,10 +144,11 @@ class AffmapService {
  private:
   AffmapService() = default;
   /// An octree snapshot is written after at least this many scans, and at least one scan per
-  /// kOctreeBytesPerSnapshotScan bytes of tree, so that its cost per scan stays bounded as the
-  /// map grows (a crash replays the scans since the last snapshot).
+  /// kOctreeNodesPerSnapshotScan nodes of tree (a snapshot holds 5 bytes per node), so that its
+  /// cost per scan stays bounded as the map grows (a crash replays the scans since the last
+  /// snapshot).
   static constexpr int kMinScansPerOctreeSnapshot = 20;
-  static constexpr size_t kOctreeBytesPerSnapshotScan = 2u << 20;
+  static constexpr size_t kOctreeNodesPerSnapshotScan = 100'000;
   Status LoadInitialModel();
   /// Logs each setting of the pipeline the model (named by what) was trained under that differs
   /// from this server's.
@@ -171,6 +172,10 @@ class AffmapService {
   Status RebuildOctree(MapState& state, int64_t after_scan_id);
   /// The merger's objects into the store and the read model; hold merge_mutex.
   Status PublishObjects(MapState& state);
+  /// After the merger added scan_id: only the objects holding its segments into the store and
+  /// the read model, and the objects they absorbed out of both (the cost follows the scan, not
+  /// the map); hold merge_mutex.
+  Status PublishObjectsOfScan(MapState& state, int64_t scan_id);
   /// Objects (their probabilities from their members') into the read model, and into the
   /// store those whose members changed (all of them with rewrite_all); hold merge_mutex.
   Status StoreObjects(MapState& state, std::vector<store::ObjectRecord> records, bool rewrite_all);

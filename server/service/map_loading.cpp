@@ -1,9 +1,9 @@
 // A map's live state rebuilt from the store at start, and small shared helpers.
 #include <cmath>
+#include <cstdio>
 #include <limits>
-#include <unordered_map>
-
 #include <nlohmann/json.hpp>
+#include <unordered_map>
 
 #include "cloud_io/cloud_decode.h"
 #include "service/service_internal.h"
@@ -130,6 +130,10 @@ Result<std::shared_ptr<MapState>> LoadMapState(const store::Store& store,
     if (octree.ok()) {
       state->SetOctree(std::move(octree).value());
       state->octree_last_scan_id = snapshot->second;
+    } else {
+      std::fprintf(stderr,
+                   "affmapd: map %s: octree snapshot not used (%s); rebuilding it from the scans\n",
+                   record.name.c_str(), octree.status().ToString().c_str());
     }
   }
   if (!state->Octree()) {
@@ -142,9 +146,9 @@ Result<std::shared_ptr<MapState>> LoadMapState(const store::Store& store,
 }
 
 Result<ScanGeometry> GeometryOf(const store::ScanRecord& scan, const DecodeLimits& limits) {
-  auto cloud = DecodeCloud(std::span(reinterpret_cast<const uint8_t*>(scan.cloud_bytes.data()),
-                                     scan.cloud_bytes.size()),
-                           limits);
+  auto cloud = DecodeCloud(
+      std::span(reinterpret_cast<const uint8_t*>(scan.cloud_bytes.data()), scan.cloud_bytes.size()),
+      limits);
   if (!cloud.ok()) return cloud.status();
   auto sensor = PoseFromText(scan.sensor_pose_json);
   if (!sensor.ok()) return sensor.status();

@@ -65,7 +65,8 @@ LabelProbabilities AskedObjectProbabilities(
     auto it = by_id.find(member);
     if (it == by_id.end()) continue;
     const LabelProbabilities p = AskedProbabilities(*it->second, query);
-    for (int l = 0; l < kNumLabels; ++l) sum[l] += p[l] * static_cast<double>(it->second->num_points);
+    for (int l = 0; l < kNumLabels; ++l)
+      sum[l] += p[l] * static_cast<double>(it->second->num_points);
     weight += it->second->num_points;
   }
   LabelProbabilities asked = object.probabilities;
@@ -147,8 +148,34 @@ void MapReadModel::SetObjects(std::vector<ObjectSummary> objects) {
   });
 }
 
-std::vector<SegmentSummary> MapReadModel::Query(const SegmentFilter& filter,
-                                                int64_t* total) const {
+void MapReadModel::ReplaceObjects(std::span<const int64_t> removed_ids,
+                                  std::vector<ObjectSummary> upserted) {
+  Modify([&](Snapshot& data) {
+    const auto clear_members = [&](int64_t object_id) {
+      auto object = FindById(data.objects, object_id);
+      if (object == data.objects.end()) return;
+      for (int64_t member : object->members) {
+        auto segment = FindById(data.segments, member);
+        if (segment != data.segments.end() && segment->object_id == object_id)
+          segment->object_id = 0;
+      }
+      data.objects.erase(object);
+    };
+    for (int64_t id : removed_ids) clear_members(id);
+    for (const ObjectSummary& object : upserted) clear_members(object.id);
+    for (ObjectSummary& object : upserted) {
+      for (int64_t member : object.members) {
+        auto segment = FindById(data.segments, member);
+        if (segment != data.segments.end()) segment->object_id = object.id;
+      }
+      auto at = std::lower_bound(data.objects.begin(), data.objects.end(), object.id,
+                                 [](const ObjectSummary& o, int64_t id) { return o.id < id; });
+      data.objects.insert(at, std::move(object));
+    }
+  });
+}
+
+std::vector<SegmentSummary> MapReadModel::Query(const SegmentFilter& filter, int64_t* total) const {
   const auto data = Current();
   std::vector<SegmentSummary> page;
   int64_t passed = 0;
@@ -171,6 +198,17 @@ std::optional<SegmentSummary> MapReadModel::Segment(int64_t id) const {
 }
 
 std::vector<SegmentSummary> MapReadModel::AllSegments() const { return Current()->segments; }
+
+std::vector<SegmentSummary> MapReadModel::Segments(std::span<const int64_t> ids) const {
+  const auto data = Current();
+  std::vector<SegmentSummary> found;
+  for (int64_t id : ids) {
+    if (auto it = FindById(data->segments, id); it != data->segments.end()) found.push_back(*it);
+  }
+  std::sort(found.begin(), found.end(),
+            [](const SegmentSummary& a, const SegmentSummary& b) { return a.id < b.id; });
+  return found;
+}
 
 std::vector<ObjectSummary> MapReadModel::Objects(int limit, int offset, int64_t* total) const {
   const auto data = Current();

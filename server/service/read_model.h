@@ -4,10 +4,10 @@
 
 #include <array>
 #include <cstdint>
-#include <optional>
 #include <functional>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <span>
 #include <vector>
 
@@ -28,7 +28,7 @@ struct SegmentSummary {
   store::Vec3 centroid{};
   store::Vec3 bbox_min{}, bbox_max{};
   uint32_t num_points = 0;
-  int64_t object_id = 0;  ///< 0: none
+  int64_t object_id = 0;   ///< 0: none
   float scan_yaw_rad = 0;  ///< heading of the base that scanned it, in the map frame
   std::optional<store::LabelRecord> labels;
 };
@@ -96,6 +96,9 @@ class MapReadModel {
   void SetScores(std::span<const store::SegmentScore> scores);
   /// Replaces the objects; segments take their object ids.
   void SetObjects(std::vector<ObjectSummary> objects);
+  /// Drops the removed objects and puts the upserted ones in place (replacing any of the same
+  /// id); their segments take the new object ids, the removed ones' other segments none.
+  void ReplaceObjects(std::span<const int64_t> removed_ids, std::vector<ObjectSummary> upserted);
 
   /// A page of segments (id ascending) and the total that pass the filter.
   std::vector<SegmentSummary> Query(const SegmentFilter& filter, int64_t* total) const;
@@ -103,6 +106,8 @@ class MapReadModel {
   std::optional<SegmentSummary> Segment(int64_t id) const;
   /// Every segment (a copy).
   std::vector<SegmentSummary> AllSegments() const;
+  /// The segments of these ids that are held (copies), id ascending.
+  std::vector<SegmentSummary> Segments(std::span<const int64_t> ids) const;
   /// A page of objects (id ascending) and the total.
   std::vector<ObjectSummary> Objects(int limit, int offset, int64_t* total) const;
   /// One object.

@@ -1,11 +1,13 @@
 // Uploads: meta and cloud checked, the pipeline run, the scan stored durably, its segments
 // merged into objects; then (after the answer) its rays cast into the map's octree.
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <future>
 #include <limits>
 #include <map>
+#include <set>
 
 #include "cloud_io/cloud_decode.h"
 #include "service/service_internal.h"
@@ -24,7 +26,8 @@ double MillisecondsSince(Clock::time_point start) {
 Result<Pose> MetaPose(const nlohmann::json& meta, const char* key) {
   if (!meta.contains(key)) return Pose{};
   auto pose = PoseFromJson(meta[key]);
-  if (!pose.ok()) return Status(pose.status().code(), std::string(key) + ": " + pose.status().message());
+  if (!pose.ok())
+    return Status(pose.status().code(), std::string(key) + ": " + pose.status().message());
   return pose;
 }
 
@@ -110,9 +113,9 @@ Result<UploadResult> AffmapService::Ingest(const UploadRequest& request,
   const std::shared_ptr<const ActiveModel> active = runtime_->Active();
   SegmentedView segmented;
   Eigen::MatrixXf features;
-  auto prediction = PredictView(decoded->cloud, *sensor_pose, active->model.file().robot_profile,
-                                runtime_->extractor(), active->model, runtime_->options(),
-                                &segmented, &features);
+  auto prediction =
+      PredictView(decoded->cloud, *sensor_pose, active->model.file().robot_profile,
+                  runtime_->extractor(), active->model, runtime_->options(), &segmented, &features);
   if (!prediction.ok()) return prediction.status();
   timings.insert(prediction->timings_ms.begin(), prediction->timings_ms.end());
 
@@ -126,8 +129,8 @@ Result<UploadResult> AffmapService::Ingest(const UploadRequest& request,
   points_map->reserve(segmented.points_base.size());
   for (const auto& p : segmented.points_base) points_map->push_back(T_map_base * p);
   const int num_segments = static_cast<int>(prediction->segments.size());
-  std::vector<SegmentGeometry> geometry = GatherSegments(
-      prediction->point_segment, *points_map, num_segments, config_.merge_sample_points);
+  std::vector<SegmentGeometry> geometry = GatherSegments(prediction->point_segment, *points_map,
+                                                         num_segments, config_.merge_sample_points);
 
   store::ScanRecord scan;
   scan.map = request.map;
@@ -217,16 +220,16 @@ void AffmapService::InsertIntoOctree(MapState& state, int64_t scan_id,
   std::lock_guard lock(state.octree_mutex);
   state.octree_pending.erase(scan_id);
   state.octree_last_scan_id = std::max(state.octree_last_scan_id, scan_id);
-  // MemoryBytes walks the whole tree: ask only every kMinScansPerOctreeSnapshot scans.
-  if (++state.scans_since_octree_save % kMinScansPerOctreeSnapshot != 0) return;
+  ++state.scans_since_octree_save;
   const size_t due = std::max<size_t>(kMinScansPerOctreeSnapshot,
-                                      state.Octree()->MemoryBytes() / kOctreeBytesPerSnapshotScan);
+                                      state.Octree()->NumNodes() / kOctreeNodesPerSnapshotScan);
   if (static_cast<size_t>(state.scans_since_octree_save) >= due) SaveOctreeLocked(state);
 }
 
 void AffmapService::SaveOctreeLocked(MapState& state) {
   const int64_t complete = state.OctreeCompleteUpTo();
-  if (Status saved = store_->SaveOctree(state.record.name, state.Octree()->WriteSnapshot(), complete);
+  if (Status saved =
+          store_->SaveOctree(state.record.name, state.Octree()->WriteSnapshot(), complete);
       !saved.ok()) {
     std::fprintf(stderr, "affmapd: octree snapshot of map %s failed: %s\n",
                  state.record.name.c_str(), saved.ToString().c_str());
@@ -237,27 +240,74 @@ void AffmapService::SaveOctreeLocked(MapState& state) {
 
 Status AffmapService::MergeScan(MapState& state, int64_t scan_id,
                                 std::vector<ViewSegment> segments) {
-  if (!state.merger) {
-    if (Status rebuilt = RebuildMerger(state, scan_id); !rebuilt.ok()) return rebuilt;
+  // A merger rebuilt from the stored scans is published whole: the stored objects may have
+  // been grouped under other probabilities (before a re-scoring).
+  const bool rebuilt = !state.merger;
+  if (rebuilt) {
+    if (Status status = RebuildMerger(state, scan_id); !status.ok()) return status;
   }
   if (Status added = state.merger->AddView(static_cast<int>(scan_id), std::move(segments));
       !added.ok()) {
     return added;
   }
-  return PublishObjects(state);
+  return rebuilt ? PublishObjects(state) : PublishObjectsOfScan(state, scan_id);
 }
 
-Status AffmapService::PublishObjects(MapState& state) {
+namespace {
+
+/// The store's records of merged objects, each under its smallest member segment id.
+std::vector<store::ObjectRecord> ObjectRecordsOf(const std::string& map,
+                                                 const std::vector<MergedObject>& objects) {
   std::vector<store::ObjectRecord> records;
-  for (const MergedObject& object : state.merger->Objects()) {
+  for (const MergedObject& object : objects) {
     store::ObjectRecord record;
-    record.map = state.record.name;
+    record.map = map;
     record.num_points = object.num_points;
     for (const SegmentKey& key : object.members) record.member_segments.push_back(key.segment_id);
-    record.id = *std::min_element(record.member_segments.begin(), record.member_segments.end());
+    std::sort(record.member_segments.begin(), record.member_segments.end());
+    record.id = record.member_segments.front();
     records.push_back(std::move(record));
   }
-  return StoreObjects(state, std::move(records), false);
+  return records;
+}
+
+}  // namespace
+
+Status AffmapService::PublishObjects(MapState& state) {
+  return StoreObjects(state, ObjectRecordsOf(state.record.name, state.merger->Objects()), false);
+}
+
+Status AffmapService::PublishObjectsOfScan(MapState& state, int64_t scan_id) {
+  std::vector<store::ObjectRecord> records =
+      ObjectRecordsOf(state.record.name, state.merger->ObjectsOfView(static_cast<int>(scan_id)));
+  std::vector<int64_t> member_ids;
+  std::set<int64_t> record_ids;
+  for (const store::ObjectRecord& record : records) {
+    member_ids.insert(member_ids.end(), record.member_segments.begin(),
+                      record.member_segments.end());
+    record_ids.insert(record.id);
+  }
+  const std::vector<SegmentSummary> members = state.reads.Segments(member_ids);
+  // Adding a view only joins objects: an earlier object of a member that now has another id
+  // was absorbed.
+  std::set<int64_t> absorbed;
+  for (const SegmentSummary& member : members) {
+    if (member.object_id != 0 && !record_ids.contains(member.object_id)) {
+      absorbed.insert(member.object_id);
+    }
+  }
+  std::vector<ObjectSummary> summaries;
+  for (store::ObjectRecord& record : records) {
+    summaries.push_back(internal::SummariseObject(record, members, config_.entropy_form));
+    record.probabilities = summaries.back().probabilities;
+    record.entropy = summaries.back().entropy;
+  }
+  const std::vector<int64_t> removed(absorbed.begin(), absorbed.end());
+  if (Status stored = store_->UpdateObjects(state.record.name, records, removed); !stored.ok()) {
+    return stored;
+  }
+  state.reads.ReplaceObjects(removed, std::move(summaries));
+  return Status::Ok();
 }
 
 Status AffmapService::StoreObjects(MapState& state, std::vector<store::ObjectRecord> records,
@@ -319,7 +369,8 @@ Status AffmapService::RebuildMerger(MapState& state, int64_t skip_scan_id) {
     std::vector<const SegmentSummary*> by_index;
     for (const auto& s : segments) {
       if (s.scan_id != scan_id) continue;
-      if (s.index_in_scan >= static_cast<int>(by_index.size())) by_index.resize(s.index_in_scan + 1);
+      if (s.index_in_scan >= static_cast<int>(by_index.size()))
+        by_index.resize(s.index_in_scan + 1);
       by_index[s.index_in_scan] = &s;
     }
     auto gathered = GatherSegments(geometry->point_segment, geometry->points_map,
@@ -372,8 +423,8 @@ Status AffmapService::DeleteScan(const std::string& map, int64_t id) {
     std::lock_guard merge_lock(state.merge_mutex);
     if (Status deleted = store_->DeleteScan(map, id); !deleted.ok()) return deleted;
     state.reads.RemoveScan(id);
-    Status merged = state.merger ? state.merger->RemoveView(static_cast<int>(id))
-                                 : RebuildMerger(state, 0);
+    Status merged =
+        state.merger ? state.merger->RemoveView(static_cast<int>(id)) : RebuildMerger(state, 0);
     if (merged.ok()) merged = PublishObjects(state);
     if (!merged.ok()) {
       std::fprintf(stderr, "affmapd: objects of map %s not updated: %s\n", map.c_str(),

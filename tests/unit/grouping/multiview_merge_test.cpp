@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <map>
 #include <nlohmann/json.hpp>
 
 #include "merge_scenes.h"
@@ -226,6 +227,36 @@ TEST(MultiViewMerge, IncrementalEqualsAllPairsOnRandomScenes) {
       EXPECT_GT(expected.size(), 30u);
     }
   }
+}
+
+// What the server does per upload: the objects of the new view replace the objects they
+// absorbed (those sharing a member with them); the rest stay as they were.
+TEST(MultiViewMerge, ObjectsOfEachNewViewKeepARunningSetEqualToObjects) {
+  const std::vector<MergeView> views = RandomScene(6, 50, 3);
+  MultiViewMerger merger;
+  std::map<SegmentKey, int64_t> object_of_member;
+  std::map<int64_t, MergedObject> running;
+  size_t absorbed = 0;
+  for (const MergeView& view : views) {
+    ASSERT_TRUE(merger.AddView(view.view_index, view.segments).ok());
+    for (const MergedObject& object : merger.ObjectsOfView(view.view_index)) {
+      for (const SegmentKey& member : object.members) {
+        auto before = object_of_member.find(member);
+        if (before != object_of_member.end() && before->second != object.id) {
+          absorbed += running.erase(before->second);
+        }
+        object_of_member[member] = object.id;
+      }
+      running[object.id] = object;
+    }
+    std::vector<MergedObject> kept;
+    for (const auto& [id, object] : running) kept.push_back(object);
+    std::sort(kept.begin(), kept.end(), [](const MergedObject& a, const MergedObject& b) {
+      return a.members.front() < b.members.front();
+    });
+    EXPECT_EQ(kept, merger.Objects()) << "after view " << view.view_index;
+  }
+  EXPECT_GT(absorbed, 0u);  // some view joined objects that were apart
 }
 
 TEST(MultiViewMerge, RemoveViewEqualsAllPairsOfTheRest) {

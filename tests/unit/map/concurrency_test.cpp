@@ -47,7 +47,7 @@ TEST(Concurrency, QueriesDuringInsertsAndTheSameEndResult) {
         } else {
           map->OccupiedVoxels(1000);
           map->NumLeaves();
-          map->MemoryBytes();
+          map->NumNodes();
         }
         queries.fetch_add(1);
       }

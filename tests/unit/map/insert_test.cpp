@@ -62,7 +62,7 @@ TEST(InsertScan, WallIsOccupiedSpaceBeforeFreeBehindUnknown) {
   EXPECT_EQ(map->Query({0, 0, -1.0f}).state, State::kUnknown);
   EXPECT_EQ(map->Query({0.9f, 0, 1.0f}).state, State::kUnknown);  // outside the view
   EXPECT_GT(map->NumLeaves(), 0u);
-  EXPECT_GT(map->MemoryBytes(), 0u);
+  EXPECT_GT(map->NumNodes(), map->NumLeaves());
 
   // A second look raises the hit probability and lowers the free one.
   ASSERT_TRUE(map->InsertScan(wall, kOrigin).ok());

@@ -4,6 +4,7 @@
 
 #include <chrono>
 #include <filesystem>
+#include <map>
 #include <random>
 #include <set>
 #include <thread>
@@ -135,6 +136,67 @@ TEST_F(ServiceTest, UploadsAreStoredQueriedMergedAndSurviveARestart) {
   map = reopened->GetMap("lab");
   EXPECT_EQ(map->num_scans, 1);
   EXPECT_LT(map->num_segments, segments);
+}
+
+/// Every object of a map, with its scans, id ascending.
+std::vector<ObjectSummary> AllObjects(const AffmapService& service, const std::string& map) {
+  int64_t total = 0;
+  auto objects = service.Objects(map, 100000, 0, &total);
+  EXPECT_TRUE(objects.ok()) << objects.status().ToString();
+  return objects.ok() ? *objects : std::vector<ObjectSummary>{};
+}
+
+/// The objects per upload are published incrementally (only those holding the new scan's
+/// segments); deleting a scan publishes the whole merge again. Deleting a scan far from the rest
+/// must leave every other object exactly as the uploads published it.
+TEST_F(ServiceTest, ObjectsPublishedPerUploadEqualTheWholeMergeRepublished) {
+  auto service = Open();
+  ASSERT_TRUE(service);
+  std::vector<UploadRequest> uploads = SceneUploads(5, "lab");
+  for (UploadRequest& far : SceneUploads(6, "lab")) {
+    Pose base = PoseFromJson(far.meta["base_pose"]).value();
+    base.t_m.x() += 100.0;  // another room, 100 m away
+    far.meta["base_pose"] = PoseToJson(base);
+    uploads.push_back(std::move(far));
+  }
+  std::vector<int64_t> scan_ids;
+  for (UploadRequest& upload : uploads) {
+    auto stored = service->Upload(std::move(upload));
+    ASSERT_TRUE(stored.ok()) << stored.status().ToString();
+    scan_ids.push_back(stored->id);
+  }
+  const auto near_only = [&](std::vector<ObjectSummary> objects) {
+    std::erase_if(objects, [&](const ObjectSummary& o) {
+      return std::any_of(o.scans.begin(), o.scans.end(),
+                         [&](int64_t scan) { return scan == scan_ids[2] || scan == scan_ids[3]; });
+    });
+    return objects;
+  };
+  const std::vector<ObjectSummary> incremental = near_only(AllObjects(*service, "lab"));
+  ASSERT_GT(incremental.size(), 5u);
+  EXPECT_TRUE(std::any_of(incremental.begin(), incremental.end(), [](const ObjectSummary& o) {
+    return o.scans.size() == 2;
+  })) << "no object joins the two views";
+  ASSERT_TRUE(service->DeleteScan("lab", scan_ids[3]).ok());
+  const std::vector<ObjectSummary> whole = near_only(AllObjects(*service, "lab"));
+  ASSERT_EQ(whole.size(), incremental.size());
+  for (size_t i = 0; i < whole.size(); ++i) {
+    EXPECT_EQ(whole[i].id, incremental[i].id);
+    EXPECT_EQ(whole[i].members, incremental[i].members) << "object " << whole[i].id;
+    EXPECT_EQ(whole[i].scans, incremental[i].scans) << "object " << whole[i].id;
+    EXPECT_EQ(whole[i].probabilities, incremental[i].probabilities) << "object " << whole[i].id;
+    EXPECT_EQ(whole[i].num_points, incremental[i].num_points) << "object " << whole[i].id;
+  }
+  int64_t total = 0;
+  SegmentFilter all;
+  all.limit = 100000;
+  auto segments = service->Segments("lab", all, &total);
+  ASSERT_TRUE(segments.ok());
+  std::map<int64_t, int64_t> object_of;
+  for (const ObjectSummary& o : AllObjects(*service, "lab")) {
+    for (int64_t member : o.members) object_of[member] = o.id;
+  }
+  for (const SegmentSummary& s : *segments) EXPECT_EQ(s.object_id, object_of[s.id]) << s.id;
 }
 
 /// Waits (at most 300 s) for a job to end; its last record.
