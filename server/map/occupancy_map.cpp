@@ -188,13 +188,40 @@ Status CheckSnapshotData(std::string_view data, size_t num_nodes) {
 }
 }  // namespace
 
+namespace {
+/// An output stream buffer that appends to a string, so that a snapshot of hundreds of
+/// megabytes is written into memory reserved once instead of a buffer regrown by copying.
+class StringSink : public std::streambuf {
+ public:
+  explicit StringSink(std::string& out) : out_(out) {}
+
+ protected:
+  int_type overflow(int_type c) override {
+    if (!traits_type::eq_int_type(c, traits_type::eof()))
+      out_.push_back(traits_type::to_char_type(c));
+    return traits_type::not_eof(c);
+  }
+  std::streamsize xsputn(const char* data, std::streamsize count) override {
+    out_.append(data, static_cast<size_t>(count));
+    return count;
+  }
+
+ private:
+  std::string& out_;
+};
+}  // namespace
+
 std::string OccupancyMap::WriteSnapshot() const {
   std::shared_lock lock(impl_->mutex);
-  std::ostringstream out;
-  out.precision(17);
-  out << kSnapshotMagic << impl_->tree.getResolution() << " " << impl_->tree.size() << "\n";
+  std::ostringstream header;
+  header.precision(17);
+  header << kSnapshotMagic << impl_->tree.getResolution() << " " << impl_->tree.size() << "\n";
+  std::string snapshot = std::move(header).str();
+  snapshot.reserve(snapshot.size() + impl_->tree.size() * kSnapshotNodeBytes);
+  StringSink sink(snapshot);
+  std::ostream out(&sink);
   if (impl_->tree.size() > 0) impl_->tree.writeData(out);
-  return std::move(out).str();
+  return snapshot;
 }
 
 Result<std::unique_ptr<OccupancyMap>> OccupancyMap::FromSnapshot(const OccupancyMapConfig& config,

@@ -99,10 +99,14 @@ void MapReadModel::Modify(const std::function<void(Snapshot&)>& change) {
 }
 
 void MapReadModel::AddSegments(std::vector<SegmentSummary> segments) {
+  const auto by_id = [](const SegmentSummary& a, const SegmentSummary& b) { return a.id < b.id; };
+  std::sort(segments.begin(), segments.end(), by_id);
   Modify([&](Snapshot& data) {
+    const auto held = static_cast<std::ptrdiff_t>(data.segments.size());
     for (auto& segment : segments) data.segments.push_back(std::move(segment));
-    std::sort(data.segments.begin(), data.segments.end(),
-              [](const SegmentSummary& a, const SegmentSummary& b) { return a.id < b.id; });
+    // Linear when the new ids are above the held ones (every upload).
+    std::inplace_merge(data.segments.begin(), data.segments.begin() + held, data.segments.end(),
+                       by_id);
   });
 }
 

@@ -92,8 +92,8 @@ Status ReadMembers(Connection& connection, int64_t map_id, std::vector<ObjectRec
 
 /// Drops one object and clears its members' object_id.
 Status RemoveObject(Connection& connection, int64_t map_id, int64_t object_id) {
-  Result<Statement> clear_ids = connection.Prepare(
-      "UPDATE segments SET object_id = NULL WHERE map_id = ? AND object_id = ?");
+  Result<Statement> clear_ids =
+      connection.Prepare("UPDATE segments SET object_id = NULL WHERE map_id = ? AND object_id = ?");
   if (!clear_ids.ok()) return clear_ids.status();
   clear_ids->Bind(1, map_id).Bind(2, object_id);
   if (Status status = clear_ids->Run(); !status.ok()) return status;
@@ -167,7 +167,8 @@ Status WriteOctree(Connection& connection, int64_t map_id, const std::string& bt
       "ON CONFLICT (map_id) DO UPDATE SET last_scan_id = excluded.last_scan_id, "
       "saved_at = excluded.saved_at, bt = excluded.bt");
   if (!stmt.ok()) return stmt.status();
-  stmt->Bind(1, map_id).Bind(2, last_scan_id).BindText(3, NowRfc3339()).BindBlob(4, bt_bytes);
+  stmt->Bind(1, map_id).Bind(2, last_scan_id).BindText(3, NowRfc3339());
+  stmt->BindBlobUncopied(4, bt_bytes);  // bt_bytes outlives Run
   return stmt->Run();
 }
 

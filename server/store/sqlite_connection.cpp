@@ -63,11 +63,25 @@ Statement& Statement::BindText(int i, std::string_view value) {
   return *this;
 }
 
-Statement& Statement::BindBlob(int i, std::span<const uint8_t> bytes) {
-  // A zero-length blob must not bind as NULL, so never pass a null pointer.
+namespace {
+/// A blob's bytes for SQLite: a zero-length blob must not bind as NULL, so never a null pointer.
+const void* BlobData(const void* data, size_t size) {
   static const uint8_t kEmpty = 0;
-  const void* data = bytes.empty() ? &kEmpty : bytes.data();
-  Check(sqlite3_bind_blob64(stmt_, i, data, bytes.size(), SQLITE_TRANSIENT), i);
+  return size == 0 ? &kEmpty : data;
+}
+}  // namespace
+
+Statement& Statement::BindBlob(int i, std::span<const uint8_t> bytes) {
+  Check(sqlite3_bind_blob64(stmt_, i, BlobData(bytes.data(), bytes.size()), bytes.size(),
+                            SQLITE_TRANSIENT),
+        i);
+  return *this;
+}
+
+Statement& Statement::BindBlobUncopied(int i, std::string_view bytes) {
+  Check(sqlite3_bind_blob64(stmt_, i, BlobData(bytes.data(), bytes.size()), bytes.size(),
+                            SQLITE_STATIC),
+        i);
   return *this;
 }
 

@@ -36,6 +36,9 @@ class Statement {
   Statement& BindText(int i, std::string_view value);
   Statement& BindBlob(int i, std::span<const uint8_t> bytes);
   Statement& BindBlob(int i, std::string_view bytes);
+  /// Binds bytes without copying them: they must outlive the statement's next step (for blobs
+  /// of hundreds of megabytes, such as octree snapshots).
+  Statement& BindBlobUncopied(int i, std::string_view bytes);
   Statement& BindNull(int i);
 
   /// Steps once: true when a row is ready, false when done.
