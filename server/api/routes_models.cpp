@@ -59,6 +59,9 @@ Result<TrainRequest> TrainRequestOf(const nlohmann::json& body) {
 
 nlohmann::json FullModelJson(const store::ModelRecord& record, const AffmapService& service) {
   nlohmann::json json = ModelJson(record, record.id == service.ActiveModelId());
+  json["feature_names"] = nlohmann::json::array();
+  json["training_options"] = nullptr;
+  json["pipeline_differences"] = nlohmann::json::array();
   if (auto file = ParseModelFile(record.model_json); file.ok()) {
     json["feature_names"] = file->feature_names;
     json["pipeline_differences"] = service.PipelineDifferencesOf(*file);

@@ -161,18 +161,23 @@ constexpr std::string_view kSnapshotMagic = "affmap-octree 1 ";
 /// children depth first.
 constexpr size_t kSnapshotNodeBytes = sizeof(float) + 1;
 constexpr int kMaxTreeDepth = 16;
-/// The most nodes a snapshot the store wrote can hold: a SQLite blob's default limit
-/// (SQLITE_MAX_LENGTH, 1e9 bytes) at kSnapshotNodeBytes per node. The node count is also checked
-/// against the data's length, so this bounds nothing the bytes in memory do not; a lower cap
-/// refused the snapshots of real maps (35 million nodes after 1,640 of bench/scale's scans).
-constexpr size_t kMaxSnapshotNodes = 200'000'000;
+/// Bytes of a snapshot's header line at most (magic, resolution, node count).
+constexpr size_t kMaxSnapshotHeaderBytes = 128;
+/// A snapshot's bytes at most. The node count is also checked against the data's length, so the
+/// cap bounds nothing the bytes in memory do not; a lower one refused the snapshots of real maps
+/// (35 million nodes after 1,640 of bench/scale's scans).
+constexpr size_t kMaxSnapshotBytes =
+    kMaxSnapshotHeaderBytes + OccupancyMap::kMaxSnapshotNodes * kSnapshotNodeBytes;
 
 /// Walks the node data without recursion before OctoMap's reader (which recurses without a
 /// limit and reads past the end) sees them: exactly num_nodes nodes, none below the leaf level,
 /// no bytes left over.
 Status CheckSnapshotData(std::string_view data, size_t num_nodes) {
   const Status bad(ErrorCode::kInvalidArgument, "octree snapshot: the node data do not parse");
-  if (num_nodes > kMaxSnapshotNodes || data.size() != num_nodes * kSnapshotNodeBytes) return bad;
+  if (num_nodes > OccupancyMap::kMaxSnapshotNodes ||
+      data.size() != num_nodes * kSnapshotNodeBytes) {
+    return bad;
+  }
   std::vector<int> children_left;  // per open depth: children still to read
   for (size_t node = 0; node < num_nodes; ++node) {
     while (!children_left.empty() && children_left.back() == 0) children_left.pop_back();
@@ -211,8 +216,13 @@ class StringSink : public std::streambuf {
 };
 }  // namespace
 
-std::string OccupancyMap::WriteSnapshot() const {
+Result<std::string> OccupancyMap::WriteSnapshot() const {
   std::shared_lock lock(impl_->mutex);
+  if (impl_->tree.size() > kMaxSnapshotNodes) {
+    return Status(ErrorCode::kTooLarge, "the octree has " + std::to_string(impl_->tree.size()) +
+                                            " nodes, more than a snapshot holds (" +
+                                            std::to_string(kMaxSnapshotNodes) + ")");
+  }
   std::ostringstream header;
   header.precision(17);
   header << kSnapshotMagic << impl_->tree.getResolution() << " " << impl_->tree.size() << "\n";
@@ -220,7 +230,8 @@ std::string OccupancyMap::WriteSnapshot() const {
   snapshot.reserve(snapshot.size() + impl_->tree.size() * kSnapshotNodeBytes);
   StringSink sink(snapshot);
   std::ostream out(&sink);
-  if (impl_->tree.size() > 0) impl_->tree.writeData(out);
+  if (impl_->tree.size() > 0) impl_->tree.writeData(out);  // a failed append sets badbit
+  if (!out) return Status(ErrorCode::kTooLarge, "the octree snapshot could not be written");
   return snapshot;
 }
 
@@ -231,7 +242,7 @@ Result<std::unique_ptr<OccupancyMap>> OccupancyMap::FromSnapshot(const Occupancy
   if (!valid.ok()) return valid;
   const size_t newline = snapshot.find('\n');
   if (snapshot.substr(0, kSnapshotMagic.size()) != kSnapshotMagic || newline == std::string::npos ||
-      snapshot.size() > 8 * map_internal::kMaxBtBytes) {
+      newline >= kMaxSnapshotHeaderBytes || snapshot.size() > kMaxSnapshotBytes) {
     return MapResult(ErrorCode::kInvalidArgument, "octree snapshot: not an affmap-octree 1 file");
   }
   std::istringstream header{

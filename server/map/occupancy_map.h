@@ -66,8 +66,13 @@ class OccupancyMap {
   /// The OctoMap binary tree (.bt file bytes, as OcTree::writeBinaryConst writes them).
   std::string WriteBinary() const;
   /// The whole tree with every leaf's log-odds (OctoMap's full node data behind a one-line
-  /// "affmap-octree 1 <resolution> <nodes>" header), for the server's own snapshots.
-  std::string WriteSnapshot() const;
+  /// "affmap-octree 1 <resolution> <nodes>" header), for the server's own snapshots;
+  /// kTooLarge when the tree has more than kMaxSnapshotNodes nodes or the bytes cannot
+  /// be allocated.
+  Result<std::string> WriteSnapshot() const;
+  /// The most nodes a snapshot holds: under a SQLite blob's default limit (SQLITE_MAX_LENGTH,
+  /// 1e9 bytes) at 5 bytes per node with room for the header.
+  static constexpr size_t kMaxSnapshotNodes = 190'000'000;
   /// A map restored from WriteSnapshot bytes; kInvalidArgument when they do not parse or their
   /// resolution differs from the config's.
   static Result<std::unique_ptr<OccupancyMap>> FromSnapshot(const OccupancyMapConfig& config,

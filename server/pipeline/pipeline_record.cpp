@@ -15,12 +15,14 @@ json PluginConfigRecord(const std::string& config_json) {
   return config;
 }
 
-std::string Describe(const json* value) { return value == nullptr ? "its default" : value->dump(); }
+std::string DescribeValue(const json* value) {
+  return value == nullptr ? "its default" : value->dump();
+}
 
 /// Appends the differences of two records below path (objects compared key by key, a key only
 /// one side has against the other's default).
-void Compare(const json* trained, const json* running, const std::string& path,
-             std::vector<std::string>& out) {
+void AppendDifferences(const json* trained, const json* running, const std::string& path,
+                       std::vector<std::string>& out) {
   const bool both_objects =
       trained != nullptr && running != nullptr && trained->is_object() && running->is_object();
   if (both_objects) {
@@ -30,32 +32,42 @@ void Compare(const json* trained, const json* running, const std::string& path,
     for (const std::string& key : keys) {
       const auto t = trained->find(key);
       const auto r = running->find(key);
-      Compare(t == trained->end() ? nullptr : &*t, r == running->end() ? nullptr : &*r,
-              path.empty() ? key : path + "." + key, out);
+      AppendDifferences(t == trained->end() ? nullptr : &*t, r == running->end() ? nullptr : &*r,
+                        path.empty() ? key : path + "." + key, out);
     }
     return;
   }
   if (trained != nullptr && running != nullptr && *trained == *running) return;
-  out.push_back(path + ": trained with " + Describe(trained) + ", this run uses " +
-                Describe(running));
+  out.push_back(path + ": trained with " + DescribeValue(trained) + ", this run uses " +
+                DescribeValue(running));
 }
 
 }  // namespace
 
 nlohmann::json PipelineRecord(const PipelineConfig& config) {
-  return {{"segmentation", SegmentationRecord(config.segmentation)},
-          {"use_color_features", config.use_color_features},
-          {"features_paper", PluginConfigRecord(config.paper_features_json)},
-          {"features_color", PluginConfigRecord(config.color_features_json)},
-          {"features_context", PluginConfigRecord(config.context_features_json)}};
+  json record = {{"segmentation", SegmentationRecord(config.segmentation)},
+                 {"use_color_features", config.use_color_features},
+                 {"features_paper", PluginConfigRecord(config.paper_features_json)},
+                 {"features_context", PluginConfigRecord(config.context_features_json)}};
+  // The colour plugin's config matters only when it runs.
+  if (config.use_color_features) {
+    record["features_color"] = PluginConfigRecord(config.color_features_json);
+  }
+  return record;
 }
 
 std::vector<std::string> PipelineDifferences(const ModelFile& model,
                                              const PipelineConfig& running) {
   std::vector<std::string> differences;
   if (!model.pipeline.is_object() || model.pipeline.empty()) return differences;
-  const json record = PipelineRecord(running);
-  Compare(&model.pipeline, &record, "", differences);
+  json trained = model.pipeline;
+  json record = PipelineRecord(running);
+  // Colour on one side only is reported once, as use_color_features.
+  if (!trained.contains("features_color") || !record.contains("features_color")) {
+    trained.erase("features_color");
+    record.erase("features_color");
+  }
+  AppendDifferences(&trained, &record, "", differences);
   return differences;
 }
 

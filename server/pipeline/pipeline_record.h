@@ -13,8 +13,10 @@
 namespace affmap {
 
 /// What decides the feature values: every segmentation setting, whether colour features are on,
-/// and each feature plugin's config as given ({} for its defaults). Thread counts are left out:
-/// they do not change a result.
+/// and each feature plugin's config as given ({} for its defaults; the colour plugin's only when
+/// it runs). A plugin's top-level "threads" is left out: thread counts do not change a result.
+/// A plugin key given with its default value still differs from the key left out: only the
+/// plugin knows its defaults.
 nlohmann::json PipelineRecord(const PipelineConfig& config);
 
 /// One line per setting that differs between a model's record and the running pipeline's,

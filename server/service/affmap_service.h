@@ -173,8 +173,8 @@ class AffmapService {
   /// The merger's objects into the store and the read model; hold merge_mutex.
   Status PublishObjects(MapState& state);
   /// After the merger added scan_id: only the objects holding its segments into the store and
-  /// the read model, and the objects they absorbed out of both (the cost follows the scan, not
-  /// the map); hold merge_mutex.
+  /// the read model, and the objects they absorbed out of both (no object is re-summarised or
+  /// compared but those); hold merge_mutex.
   Status PublishObjectsOfScan(MapState& state, int64_t scan_id);
   /// Objects (their probabilities from their members') into the read model, and into the
   /// store those whose members changed (all of them with rewrite_all); hold merge_mutex.

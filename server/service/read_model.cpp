@@ -155,7 +155,7 @@ void MapReadModel::SetObjects(std::vector<ObjectSummary> objects) {
 void MapReadModel::ReplaceObjects(std::span<const int64_t> removed_ids,
                                   std::vector<ObjectSummary> upserted) {
   Modify([&](Snapshot& data) {
-    const auto clear_members = [&](int64_t object_id) {
+    const auto drop_object = [&](int64_t object_id) {
       auto object = FindById(data.objects, object_id);
       if (object == data.objects.end()) return;
       for (int64_t member : object->members) {
@@ -165,8 +165,8 @@ void MapReadModel::ReplaceObjects(std::span<const int64_t> removed_ids,
       }
       data.objects.erase(object);
     };
-    for (int64_t id : removed_ids) clear_members(id);
-    for (const ObjectSummary& object : upserted) clear_members(object.id);
+    for (int64_t id : removed_ids) drop_object(id);
+    for (const ObjectSummary& object : upserted) drop_object(object.id);
     for (ObjectSummary& object : upserted) {
       for (int64_t member : object.members) {
         auto segment = FindById(data.segments, member);

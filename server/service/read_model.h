@@ -86,7 +86,7 @@ struct CandidateAnswer {
 class MapReadModel {
  public:
   MapReadModel();
-  /// Adds segments (ids must be above every id held).
+  /// Adds segments (in linear time when their ids are above every id held, as uploads' are).
   void AddSegments(std::vector<SegmentSummary> segments);
   /// Drops a scan's segments.
   void RemoveScan(int64_t scan_id);

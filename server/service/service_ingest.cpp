@@ -228,14 +228,16 @@ void AffmapService::InsertIntoOctree(MapState& state, int64_t scan_id,
 
 void AffmapService::SaveOctreeLocked(MapState& state) {
   const int64_t complete = state.OctreeCompleteUpTo();
-  if (Status saved =
-          store_->SaveOctree(state.record.name, state.Octree()->WriteSnapshot(), complete);
-      !saved.ok()) {
+  // Counted from now on success or failure: a failing snapshot is tried again only when the
+  // next one is due, not on every upload.
+  state.scans_since_octree_save = 0;
+  Result<std::string> snapshot = state.Octree()->WriteSnapshot();
+  Status saved = snapshot.ok() ? store_->SaveOctree(state.record.name, *snapshot, complete)
+                               : snapshot.status();
+  if (!saved.ok()) {
     std::fprintf(stderr, "affmapd: octree snapshot of map %s failed: %s\n",
                  state.record.name.c_str(), saved.ToString().c_str());
-    return;
   }
-  state.scans_since_octree_save = 0;
 }
 
 Status AffmapService::MergeScan(MapState& state, int64_t scan_id,
@@ -246,11 +248,12 @@ Status AffmapService::MergeScan(MapState& state, int64_t scan_id,
   if (rebuilt) {
     if (Status status = RebuildMerger(state, scan_id); !status.ok()) return status;
   }
-  if (Status added = state.merger->AddView(static_cast<int>(scan_id), std::move(segments));
-      !added.ok()) {
-    return added;
-  }
-  return rebuilt ? PublishObjects(state) : PublishObjectsOfScan(state, scan_id);
+  Status merged = state.merger->AddView(static_cast<int>(scan_id), std::move(segments));
+  if (merged.ok()) merged = rebuilt ? PublishObjects(state) : PublishObjectsOfScan(state, scan_id);
+  // The per-scan publication trusts the published objects to be the merger's before the scan:
+  // after a failure they may not be, so the next upload rebuilds and publishes whole.
+  if (!merged.ok()) state.merger.reset();
+  return merged;
 }
 
 namespace {
@@ -271,6 +274,20 @@ std::vector<store::ObjectRecord> ObjectRecordsOf(const std::string& map,
   return records;
 }
 
+/// The objects the members' segments belonged to that none of the records keeps: adding a view
+/// only joins objects, so those were absorbed by one of the records.
+std::vector<int64_t> AbsorbedObjectIds(const std::vector<store::ObjectRecord>& records,
+                                       const std::vector<SegmentSummary>& members) {
+  std::set<int64_t> kept;
+  for (const store::ObjectRecord& record : records) kept.insert(record.id);
+  std::set<int64_t> absorbed;
+  for (const SegmentSummary& member : members) {
+    if (member.object_id != 0 && !kept.contains(member.object_id))
+      absorbed.insert(member.object_id);
+  }
+  return {absorbed.begin(), absorbed.end()};
+}
+
 }  // namespace
 
 Status AffmapService::PublishObjects(MapState& state) {
@@ -280,29 +297,20 @@ Status AffmapService::PublishObjects(MapState& state) {
 Status AffmapService::PublishObjectsOfScan(MapState& state, int64_t scan_id) {
   std::vector<store::ObjectRecord> records =
       ObjectRecordsOf(state.record.name, state.merger->ObjectsOfView(static_cast<int>(scan_id)));
+  if (records.empty()) return Status::Ok();  // a scan without segments
   std::vector<int64_t> member_ids;
-  std::set<int64_t> record_ids;
   for (const store::ObjectRecord& record : records) {
     member_ids.insert(member_ids.end(), record.member_segments.begin(),
                       record.member_segments.end());
-    record_ids.insert(record.id);
   }
   const std::vector<SegmentSummary> members = state.reads.Segments(member_ids);
-  // Adding a view only joins objects: an earlier object of a member that now has another id
-  // was absorbed.
-  std::set<int64_t> absorbed;
-  for (const SegmentSummary& member : members) {
-    if (member.object_id != 0 && !record_ids.contains(member.object_id)) {
-      absorbed.insert(member.object_id);
-    }
-  }
   std::vector<ObjectSummary> summaries;
   for (store::ObjectRecord& record : records) {
     summaries.push_back(internal::SummariseObject(record, members, config_.entropy_form));
     record.probabilities = summaries.back().probabilities;
     record.entropy = summaries.back().entropy;
   }
-  const std::vector<int64_t> removed(absorbed.begin(), absorbed.end());
+  const std::vector<int64_t> removed = AbsorbedObjectIds(records, members);
   if (Status stored = store_->UpdateObjects(state.record.name, records, removed); !stored.ok()) {
     return stored;
   }
@@ -427,6 +435,7 @@ Status AffmapService::DeleteScan(const std::string& map, int64_t id) {
         state.merger ? state.merger->RemoveView(static_cast<int>(id)) : RebuildMerger(state, 0);
     if (merged.ok()) merged = PublishObjects(state);
     if (!merged.ok()) {
+      state.merger.reset();  // the next upload rebuilds and publishes whole
       std::fprintf(stderr, "affmapd: objects of map %s not updated: %s\n", map.c_str(),
                    merged.ToString().c_str());
     }

@@ -13,7 +13,7 @@ using affmap::OccupancyMap;
 
 /// A map read back must write itself out in a form that reads back to the same leaves.
 void CheckRoundTrip(const OccupancyMap& map) {
-  auto again = OccupancyMap::FromSnapshot(map.config(), map.WriteSnapshot());
+  auto again = OccupancyMap::FromSnapshot(map.config(), map.WriteSnapshot().value());
   FUZZ_CHECK(again.ok());
   FUZZ_CHECK((*again)->NumLeaves() == map.NumLeaves());
 }

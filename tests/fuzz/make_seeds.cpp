@@ -103,7 +103,7 @@ int OctreeSeeds(const Cloud& crop, const std::string& stem, const fs::path& corp
   auto map = affmap::OccupancyMap::Create({});
   if (!map.ok() || !(*map)->InsertScan(crop.points, Eigen::Vector3f::Zero()).ok()) return 0;
   WriteFile(corpus / "fuzz_octree" / (stem + ".bt"), (*map)->WriteBinary());
-  WriteFile(corpus / "fuzz_octree" / (stem + ".snapshot"), (*map)->WriteSnapshot());
+  WriteFile(corpus / "fuzz_octree" / (stem + ".snapshot"), (*map)->WriteSnapshot().value());
   return 2;
 }
 

@@ -26,8 +26,8 @@ void WarnPipelineDifferences(const char* command, const ModelFile& model,
   const std::vector<std::string> differences = PipelineDifferences(model, config);
   if (differences.empty()) return;
   std::fprintf(stderr,
-               "affmap %s: warning: the model was trained under another pipeline configuration "
-               "(give its --config):\n",
+               "affmap %s: warning: the model was trained under another pipeline configuration, "
+               "so its features mean something else here:\n",
                command);
   for (const std::string& line : differences) std::fprintf(stderr, "  %s\n", line.c_str());
 }

@@ -10,11 +10,11 @@ TEST(Snapshot, RoundTripKeepsProbabilitiesAndTakesMoreScans) {
   auto original = test::NewMap();
   ASSERT_TRUE(original->InsertScan(test::RoomView(), {0, 0, 0}).ok());
   ASSERT_TRUE(original->InsertScan(test::Wall(2.02f), {0, 0, 0}).ok());
-  const std::string snapshot = original->WriteSnapshot();
+  const std::string snapshot = original->WriteSnapshot().value();
   auto restored = OccupancyMap::FromSnapshot({}, snapshot);
   ASSERT_TRUE(restored.ok()) << restored.status().ToString();
   EXPECT_EQ((*restored)->NumLeaves(), original->NumLeaves());
-  EXPECT_EQ((*restored)->WriteSnapshot(), snapshot);
+  EXPECT_EQ((*restored)->WriteSnapshot().value(), snapshot);
   size_t known = 0;
   for (float z = 0.0f; z < 6.5f; z += 0.043f) {
     for (float x = -2.2f; x < 2.7f; x += 0.097f) {
@@ -29,13 +29,13 @@ TEST(Snapshot, RoundTripKeepsProbabilitiesAndTakesMoreScans) {
   // One more scan into both gives the same tree again.
   ASSERT_TRUE(original->InsertScan(test::Wall(2.5f), {0, 0, 0}).ok());
   ASSERT_TRUE((*restored)->InsertScan(test::Wall(2.5f), {0, 0, 0}).ok());
-  EXPECT_EQ((*restored)->WriteSnapshot(), original->WriteSnapshot());
+  EXPECT_EQ((*restored)->WriteSnapshot().value(), original->WriteSnapshot().value());
 }
 
 TEST(Snapshot, RefusesOtherBytesAndOtherResolutions) {
   auto map = test::NewMap();
   ASSERT_TRUE(map->InsertScan(test::Wall(2.02f), {0, 0, 0}).ok());
-  const std::string snapshot = map->WriteSnapshot();
+  const std::string snapshot = map->WriteSnapshot().value();
   EXPECT_FALSE(OccupancyMap::FromSnapshot({}, map->WriteBinary()).ok());
   EXPECT_FALSE(OccupancyMap::FromSnapshot({}, "affmap-octree 1 0.05 12\n").ok());
   EXPECT_FALSE(OccupancyMap::FromSnapshot({}, snapshot.substr(0, snapshot.size() / 2)).ok());
@@ -43,7 +43,7 @@ TEST(Snapshot, RefusesOtherBytesAndOtherResolutions) {
   finer.resolution_m = 0.02;
   EXPECT_FALSE(OccupancyMap::FromSnapshot(finer, snapshot).ok());
   auto empty = test::NewMap();
-  EXPECT_TRUE(OccupancyMap::FromSnapshot({}, empty->WriteSnapshot()).ok());
+  EXPECT_TRUE(OccupancyMap::FromSnapshot({}, empty->WriteSnapshot().value()).ok());
 }
 
 TEST(Snapshot, RefusesNodeDataThatWouldRecurseTooDeepOrRunPastTheEnd) {

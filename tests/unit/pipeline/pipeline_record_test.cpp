@@ -26,13 +26,25 @@ TEST(PipelineRecordTest, HoldsEverySegmentationSettingAndThePluginConfigsWithout
   EXPECT_EQ(record["features_context"], (nlohmann::json{{"grouping", "rules"}}));
 }
 
-TEST(PipelineRecordTest, TheSameConfigurationOrOtherThreadCountsDifferInNothing) {
+TEST(PipelineRecordTest, TheSameConfigurationOrAnotherPluginThreadCountDiffersInNothing) {
   PipelineConfig trained;
   PipelineConfig running;
-  running.threads = 1;
-  running.segmentation.threads = 1;
+  EXPECT_TRUE(PipelineDifferences(TrainedUnder(trained), running).empty());
   running.context_features_json = R"({"threads": 4})";
   EXPECT_TRUE(PipelineDifferences(TrainedUnder(trained), running).empty());
+}
+
+TEST(PipelineRecordTest, TheColourPluginsConfigCountsOnlyWhenItRuns) {
+  PipelineConfig trained;
+  trained.use_color_features = false;
+  trained.color_features_json = R"({"bins": 8})";
+  PipelineConfig running = trained;
+  running.color_features_json = "{}";
+  EXPECT_TRUE(PipelineDifferences(TrainedUnder(trained), running).empty());
+  trained.use_color_features = running.use_color_features = true;
+  EXPECT_EQ(
+      PipelineDifferences(TrainedUnder(trained), running),
+      (std::vector<std::string>{"features_color.bins: trained with 8, this run uses its default"}));
 }
 
 TEST(PipelineRecordTest, NamesEachSettingThatDiffersWithBothValues) {
@@ -53,7 +65,8 @@ TEST(PipelineRecordTest, NamesEachSettingThatDiffersWithBothValues) {
 TEST(PipelineRecordTest, AModelFileWithoutARecordDiffersInNothing) {
   PipelineConfig running;
   running.context_features_json = R"({"grouping": "rules"})";
-  EXPECT_TRUE(PipelineDifferences(ModelFile{}, running).empty());
+  const ModelFile older;  // no "pipeline" in its file
+  EXPECT_TRUE(PipelineDifferences(older, running).empty());
 }
 
 }  // namespace

@@ -71,6 +71,40 @@ TEST(ReadModel, CandidatesRankByScoreAndObjectsTakeTheirMembers) {
   EXPECT_NEAR((*ranked)[0].probability, 0.75f, 1e-6);
 }
 
+ObjectSummary ObjectOf(std::vector<int64_t> members) {
+  ObjectSummary object;
+  object.id = members.front();
+  object.members = std::move(members);
+  return object;
+}
+
+// What an upload does: the object holding the new segments replaces the one it absorbed.
+TEST(ReadModel, ReplaceObjectsDropsTheAbsorbedAndMovesTheirSegments) {
+  MapReadModel model;
+  AddThreeSegments(model);
+  model.AddSegments({Segment(5, 12, 0.5f, {3, 0, 0}), Segment(4, 12, 0.5f, {4, 0, 0})});
+  std::vector<int64_t> ids;
+  for (const SegmentSummary& s : model.AllSegments()) ids.push_back(s.id);
+  EXPECT_EQ(ids, (std::vector<int64_t>{1, 2, 3, 4, 5}));  // merged in id order
+  model.SetObjects({ObjectOf({1, 2}), ObjectOf({3}), ObjectOf({4})});
+
+  const std::vector<int64_t> absorbed = {3};
+  model.ReplaceObjects(absorbed, {ObjectOf({1, 2, 3, 5})});
+  int64_t total = 0;
+  const std::vector<ObjectSummary> objects = model.Objects(10, 0, &total);
+  ASSERT_EQ(total, 2);
+  EXPECT_EQ(objects[0].id, 1);
+  EXPECT_EQ(objects[0].members, (std::vector<int64_t>{1, 2, 3, 5}));
+  EXPECT_EQ(objects[1].id, 4);
+  for (int64_t id : {1, 2, 3, 5}) EXPECT_EQ(model.Segment(id)->object_id, 1) << id;
+  EXPECT_EQ(model.Segment(4)->object_id, 4);
+  const std::vector<int64_t> some = {5, 9, 2};
+  const std::vector<SegmentSummary> found = model.Segments(some);
+  ASSERT_EQ(found.size(), 2u);  // 9 is not held
+  EXPECT_EQ(found[0].id, 2);
+  EXPECT_EQ(found[1].id, 5);
+}
+
 TEST(ReadModel, RemoveScanLabelsAndScores) {
   MapReadModel model;
   AddThreeSegments(model);

@@ -146,12 +146,37 @@ std::vector<ObjectSummary> AllObjects(const AffmapService& service, const std::s
   return objects.ok() ? *objects : std::vector<ObjectSummary>{};
 }
 
+/// Every segment's object id must be the id of the object that lists it.
+void ExpectSegmentsNameTheirObjects(const AffmapService& service, const std::string& map) {
+  int64_t total = 0;
+  SegmentFilter all;
+  all.limit = 100000;
+  auto segments = service.Segments(map, all, &total);
+  ASSERT_TRUE(segments.ok());
+  std::map<int64_t, int64_t> object_of;
+  for (const ObjectSummary& o : AllObjects(service, map)) {
+    for (int64_t member : o.members) object_of[member] = o.id;
+  }
+  for (const SegmentSummary& s : *segments) EXPECT_EQ(s.object_id, object_of[s.id]) << s.id;
+}
+
+/// Two object lists agree in everything the API shows.
+void ExpectSameObjects(const std::vector<ObjectSummary>& a, const std::vector<ObjectSummary>& b) {
+  ASSERT_EQ(a.size(), b.size());
+  for (size_t i = 0; i < a.size(); ++i) {
+    EXPECT_EQ(a[i].id, b[i].id);
+    EXPECT_EQ(a[i].members, b[i].members) << "object " << a[i].id;
+    EXPECT_EQ(a[i].scans, b[i].scans) << "object " << a[i].id;
+    EXPECT_EQ(a[i].probabilities, b[i].probabilities) << "object " << a[i].id;
+    EXPECT_EQ(a[i].num_points, b[i].num_points) << "object " << a[i].id;
+  }
+}
+
 /// The objects per upload are published incrementally (only those holding the new scan's
-/// segments); deleting a scan publishes the whole merge again. Deleting a scan far from the rest
-/// must leave every other object exactly as the uploads published it.
+/// segments); deleting a scan publishes the whole merge again. The store must hold what the
+/// read model does, and deleting a scan far from the rest must leave every other object exactly
+/// as the uploads published it.
 TEST_F(ServiceTest, ObjectsPublishedPerUploadEqualTheWholeMergeRepublished) {
-  auto service = Open();
-  ASSERT_TRUE(service);
   std::vector<UploadRequest> uploads = SceneUploads(5, "lab");
   for (UploadRequest& far : SceneUploads(6, "lab")) {
     Pose base = PoseFromJson(far.meta["base_pose"]).value();
@@ -160,11 +185,22 @@ TEST_F(ServiceTest, ObjectsPublishedPerUploadEqualTheWholeMergeRepublished) {
     uploads.push_back(std::move(far));
   }
   std::vector<int64_t> scan_ids;
-  for (UploadRequest& upload : uploads) {
-    auto stored = service->Upload(std::move(upload));
-    ASSERT_TRUE(stored.ok()) << stored.status().ToString();
-    scan_ids.push_back(stored->id);
+  std::vector<ObjectSummary> published;
+  {
+    auto service = Open();
+    ASSERT_TRUE(service);
+    for (UploadRequest& upload : uploads) {
+      auto stored = service->Upload(std::move(upload));
+      ASSERT_TRUE(stored.ok()) << stored.status().ToString();
+      scan_ids.push_back(stored->id);
+    }
+    ExpectSegmentsNameTheirObjects(*service, "lab");
+    published = AllObjects(*service, "lab");
   }
+  auto service = Open();  // the objects as the store holds them
+  ASSERT_TRUE(service);
+  ExpectSameObjects(AllObjects(*service, "lab"), published);
+
   const auto near_only = [&](std::vector<ObjectSummary> objects) {
     std::erase_if(objects, [&](const ObjectSummary& o) {
       return std::any_of(o.scans.begin(), o.scans.end(),
@@ -172,31 +208,13 @@ TEST_F(ServiceTest, ObjectsPublishedPerUploadEqualTheWholeMergeRepublished) {
     });
     return objects;
   };
-  const std::vector<ObjectSummary> incremental = near_only(AllObjects(*service, "lab"));
+  const std::vector<ObjectSummary> incremental = near_only(published);
   ASSERT_GT(incremental.size(), 5u);
   EXPECT_TRUE(std::any_of(incremental.begin(), incremental.end(), [](const ObjectSummary& o) {
     return o.scans.size() == 2;
   })) << "no object joins the two views";
   ASSERT_TRUE(service->DeleteScan("lab", scan_ids[3]).ok());
-  const std::vector<ObjectSummary> whole = near_only(AllObjects(*service, "lab"));
-  ASSERT_EQ(whole.size(), incremental.size());
-  for (size_t i = 0; i < whole.size(); ++i) {
-    EXPECT_EQ(whole[i].id, incremental[i].id);
-    EXPECT_EQ(whole[i].members, incremental[i].members) << "object " << whole[i].id;
-    EXPECT_EQ(whole[i].scans, incremental[i].scans) << "object " << whole[i].id;
-    EXPECT_EQ(whole[i].probabilities, incremental[i].probabilities) << "object " << whole[i].id;
-    EXPECT_EQ(whole[i].num_points, incremental[i].num_points) << "object " << whole[i].id;
-  }
-  int64_t total = 0;
-  SegmentFilter all;
-  all.limit = 100000;
-  auto segments = service->Segments("lab", all, &total);
-  ASSERT_TRUE(segments.ok());
-  std::map<int64_t, int64_t> object_of;
-  for (const ObjectSummary& o : AllObjects(*service, "lab")) {
-    for (int64_t member : o.members) object_of[member] = o.id;
-  }
-  for (const SegmentSummary& s : *segments) EXPECT_EQ(s.object_id, object_of[s.id]) << s.id;
+  ExpectSameObjects(near_only(AllObjects(*service, "lab")), incremental);
 }
 
 /// Waits (at most 300 s) for a job to end; its last record.
