@@ -58,10 +58,15 @@ nlohmann::json PipelineRecord(const PipelineConfig& config) {
 
 std::vector<std::string> PipelineDifferences(const ModelFile& model,
                                              const PipelineConfig& running) {
+  return PipelineDifferences(model, PipelineRecord(running));
+}
+
+std::vector<std::string> PipelineDifferences(const ModelFile& model,
+                                             const nlohmann::json& running_record) {
   std::vector<std::string> differences;
   if (!model.pipeline.is_object() || model.pipeline.empty()) return differences;
   json trained = model.pipeline;
-  json record = PipelineRecord(running);
+  json record = running_record;
   // Colour on one side only is reported once, as use_color_features.
   if (!trained.contains("features_color") || !record.contains("features_color")) {
     trained.erase("features_color");

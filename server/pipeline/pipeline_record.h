@@ -24,4 +24,9 @@ nlohmann::json PipelineRecord(const PipelineConfig& config);
 /// when they agree or when the model file predates the record.
 std::vector<std::string> PipelineDifferences(const ModelFile& model, const PipelineConfig& running);
 
+/// The same against a running pipeline's record (PipelineRecord), computed once by a caller
+/// that compares many models.
+std::vector<std::string> PipelineDifferences(const ModelFile& model,
+                                             const nlohmann::json& running_record);
+
 }  // namespace affmap

@@ -1,5 +1,7 @@
 #include "service/pipeline_runtime.h"
 
+#include "pipeline/pipeline_record.h"
+
 namespace affmap {
 
 Result<std::unique_ptr<PipelineRuntime>> PipelineRuntime::Create(const ServiceConfig& config,
@@ -7,6 +9,7 @@ Result<std::unique_ptr<PipelineRuntime>> PipelineRuntime::Create(const ServiceCo
   std::unique_ptr<PipelineRuntime> runtime(new PipelineRuntime());
   runtime->host_ = &host;
   runtime->options_.pipeline = config.pipeline;
+  runtime->pipeline_record_ = PipelineRecord(config.pipeline);
   runtime->options_.entropy_form = config.entropy_form;
   runtime->options_.merge = config.merge;
   auto lookup = [&](const std::string& name) {

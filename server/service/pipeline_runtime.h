@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <memory>
 #include <mutex>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
@@ -40,6 +41,8 @@ class PipelineRuntime {
 
   const FeatureExtractor& extractor() const { return extractor_; }
   const ScenePredictionOptions& options() const { return options_; }
+  /// The record of the pipeline this runtime runs (PipelineRecord of options().pipeline).
+  const nlohmann::json& pipeline_record() const { return pipeline_record_; }
   /// The classifier plugin of that name: the host's loaded one, else the built-in copy, else
   /// NULL.
   const affmap_plugin_descriptor* Classifier(const std::string& name) const;
@@ -51,6 +54,7 @@ class PipelineRuntime {
   const PluginHost* host_ = nullptr;  ///< outlives the runtime
   FeatureExtractor extractor_;
   ScenePredictionOptions options_;
+  nlohmann::json pipeline_record_;
   std::vector<std::string> warnings_;
   mutable std::mutex active_mutex_;
   std::shared_ptr<const ActiveModel> active_;

@@ -288,6 +288,21 @@ std::vector<int64_t> AbsorbedObjectIds(const std::vector<store::ObjectRecord>& r
   return {absorbed.begin(), absorbed.end()};
 }
 
+/// Each record's summary from its members among segments (id ascending); the summary's
+/// probabilities and entropy are copied back into the record.
+std::vector<ObjectSummary> SummariseRecords(std::vector<store::ObjectRecord>& records,
+                                            const std::vector<SegmentSummary>& segments,
+                                            EntropyForm form) {
+  std::vector<ObjectSummary> summaries;
+  summaries.reserve(records.size());
+  for (store::ObjectRecord& record : records) {
+    summaries.push_back(internal::SummariseObject(record, segments, form));
+    record.probabilities = summaries.back().probabilities;
+    record.entropy = summaries.back().entropy;
+  }
+  return summaries;
+}
+
 }  // namespace
 
 Status AffmapService::PublishObjects(MapState& state) {
@@ -304,12 +319,7 @@ Status AffmapService::PublishObjectsOfScan(MapState& state, int64_t scan_id) {
                       record.member_segments.end());
   }
   const std::vector<SegmentSummary> members = state.reads.Segments(member_ids);
-  std::vector<ObjectSummary> summaries;
-  for (store::ObjectRecord& record : records) {
-    summaries.push_back(internal::SummariseObject(record, members, config_.entropy_form));
-    record.probabilities = summaries.back().probabilities;
-    record.entropy = summaries.back().entropy;
-  }
+  std::vector<ObjectSummary> summaries = SummariseRecords(records, members, config_.entropy_form);
   const std::vector<int64_t> removed = AbsorbedObjectIds(records, members);
   if (Status stored = store_->UpdateObjects(state.record.name, records, removed); !stored.ok()) {
     return stored;
@@ -325,14 +335,13 @@ Status AffmapService::StoreObjects(MapState& state, std::vector<store::ObjectRec
   for (const ObjectSummary& object : state.reads.Objects(INT32_MAX, 0, &total)) {
     previous[object.id] = object.members;
   }
-  const std::vector<SegmentSummary> segments = state.reads.AllSegments();
-  std::vector<ObjectSummary> summaries;
-  std::vector<store::ObjectRecord> changed;
   for (auto& record : records) {
     std::sort(record.member_segments.begin(), record.member_segments.end());
-    summaries.push_back(internal::SummariseObject(record, segments, config_.entropy_form));
-    record.probabilities = summaries.back().probabilities;
-    record.entropy = summaries.back().entropy;
+  }
+  std::vector<ObjectSummary> summaries =
+      SummariseRecords(records, state.reads.AllSegments(), config_.entropy_form);
+  std::vector<store::ObjectRecord> changed;
+  for (const auto& record : records) {
     auto before = previous.find(record.id);
     const bool same = before != previous.end() && before->second == record.member_segments;
     if (before != previous.end()) previous.erase(before);

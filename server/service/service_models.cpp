@@ -60,7 +60,7 @@ Result<store::ModelRecord> AffmapService::GetModel(int64_t id) const {
 Result<store::JobRecord> AffmapService::GetJob(int64_t id) const { return store_->GetJob(id); }
 
 std::vector<std::string> AffmapService::PipelineDifferencesOf(const ModelFile& model) const {
-  return PipelineDifferences(model, runtime_->options().pipeline);
+  return PipelineDifferences(model, runtime_->pipeline_record());
 }
 
 void AffmapService::LogPipelineDifferences(const std::string& what, const ModelFile& model) const {

@@ -4,12 +4,10 @@
 # when they run the model under another one; under the same one they say nothing.
 # Usage: pipeline_record.sh AFFMAP_BINARY
 set -euo pipefail
-affmap=$1
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-fail() { echo "pipeline-record: $*" >&2; exit 1; }
-"$affmap" synth --out "$work/train" --seeds 921-922 2>/dev/null
-"$affmap" synth --out "$work/test" --seeds 923 2>/dev/null
+test_name=pipeline-record
+source "$(dirname "$0")/common.sh"
+synth train 921-922
+synth test 923
 echo '{"features_context": {"grouping": "rules"}, "threads": 1}' >"$work/rules.json"
 
 "$affmap" train --scenes "$work/train" --out "$work/model.json" --folds 2 \

@@ -5,12 +5,10 @@
 # refused with its path named.
 # Usage: train_grouping.sh AFFMAP_BINARY
 set -euo pipefail
-affmap=$1
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-fail() { echo "train-grouping: $*" >&2; exit 1; }
-"$affmap" synth --out "$work/train" --seeds 911-913 2>/dev/null
-"$affmap" synth --out "$work/test" --seeds 914 2>/dev/null
+test_name=train-grouping
+source "$(dirname "$0")/common.sh"
+synth train 911-913
+synth test 914
 
 "$affmap" train-grouping --scenes "$work/train" --out "$work/grouping.json" >"$work/out.txt" 2>/dev/null
 grep -Eq '^[0-9]+ pairs of 6 views; one object: [0-9.]+ %; the rules agree on [0-9.]+ %' \
