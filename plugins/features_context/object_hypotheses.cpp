@@ -13,6 +13,7 @@
 
 #include "grouping_model.h"
 #include "sdk/parallel.h"
+#include "segment_outline.h"
 #include "segment_pairs.h"
 #include "segment_relations.h"
 #include "voxel_index.h"
@@ -342,6 +343,7 @@ class HypothesisBuilder {
     AssignRoles();
     GroupSegments();
     CollectCells();
+    CollectOutlines();
     // Largest objects first, so that the threads finish together instead of one taking the
     // floor or a table at the end while the others wait.
     std::vector<int> by_size(out_.objects.size());
@@ -378,7 +380,8 @@ class HypothesisBuilder {
   }
 
   /// The rule-based grouping: joins adjacent movable segments the rules take for parts of one
-  /// object, and lists as (lower, upper) in support the contacts where one rests on the other.
+  /// object, and lists as (lower, upper) in support every contact where one stands on the other,
+  /// joined or not (a contact inside one final object is no support).
   UnionFind RuleComponents(std::span<const std::pair<uint32_t, uint32_t>> adjacent,
                            std::vector<std::pair<uint32_t, uint32_t>>& support) const {
     UnionFind components(stats_.size());
@@ -397,13 +400,13 @@ class HypothesisBuilder {
       }
       const uint32_t lower = order > 0 ? a : b, upper = order > 0 ? b : a;
       const float bar_width_m = limits_.grip_max_width_m;
+      // Kept even when the rules join the two: the learned grouping may part them again, and
+      // then the upper one rests on the lower (a can at a table's rim the rules took for a post).
+      support.emplace_back(lower, upper);
       if (IsPostOnRim(stats_[lower], stats_[upper], bar_width_m) ||
-          IsCrossbarOnPost(stats_[lower], stats_[upper], bar_width_m)) {
-        components.Join(a, b);  // a frame: a backrest's posts on its seat, its top bar on them
-      } else if (IsSupportContact(stats_[lower], stats_[upper])) {
-        support.emplace_back(lower, upper);
-      } else {
-        components.Join(a, b);
+          IsCrossbarOnPost(stats_[lower], stats_[upper], bar_width_m) ||
+          !IsSupportContact(stats_[lower], stats_[upper])) {
+        components.Join(a, b);  // a frame (a backrest's posts on its seat), or a top on its legs
       }
     }
     JoinLegsToSurfaces(components);
@@ -576,27 +579,34 @@ class HypothesisBuilder {
     return false;
   }
 
-  /// Object o's leading point along u among a cell's entries (metres; -INFINITY when none).
-  float FrontAlong(int o, std::span<const CellEntry> cell_entries, const Eigen::Vector2f& u) const {
-    float front_m = -INFINITY;
-    for (const CellEntry& own : cell_entries) {
-      if (out_.segment_object[own.segment] == o)
-        front_m = std::max(front_m, own.mean.head<2>().dot(u));
+  /// Each movable segment's outline from above: the convex hull of its cells' means.
+  void CollectOutlines() {
+    std::vector<std::vector<Eigen::Vector2f>> means(stats_.size());
+    for (const auto& run : grid_.runs()) {
+      for (const CellEntry& entry : grid_.items(run)) {
+        if (Movable(entry.segment)) means[entry.segment].push_back(entry.mean.head<2>());
+      }
     }
-    return front_m;
+    outlines_.resize(stats_.size());
+    for (size_t s = 0; s < stats_.size(); ++s) outlines_[s] = ConvexOutline(std::move(means[s]));
   }
 
-  /// The free travel (metres) along u from object o's leading point front_m in a cell to the
-  /// nearest points among a moved cell's entries of an object that may block it (as in MayBlock),
-  /// from the voxel means; INFINITY when nothing there blocks. Measured, not counted in cells, so
-  /// that a chair 0.09 m from a table and one 0.12 m away come out on the right sides of a 0.10 m
-  /// clearance.
-  float GapAlong(int o, float front_m, std::span<const CellEntry> moved_entries,
-                 const Eigen::Vector2f& u) const {
+  /// The free travel (metres) along u of object o's segments among a cell's entries to the
+  /// nearest point among a moved cell's entries of an object that may block it (as in MayBlock);
+  /// INFINITY when nothing there blocks. Each segment moves as its outline from above, so that a
+  /// point beside its path (a chair back along a table's slanted edge) or over its own footprint
+  /// is not met, and a chair 0.09 m from a table and one 0.12 m away come out on the right sides
+  /// of a 0.10 m clearance.
+  float GapAlong(int o, std::span<const CellEntry> cell_entries,
+                 std::span<const CellEntry> moved_entries, const Eigen::Vector2f& u) const {
     float gap_m = INFINITY;
+    const float margin_m = 0.5f * config_.voxel_m;
     for (const CellEntry& blocker : moved_entries) {
-      if (MayBlock(o, blocker.segment, true)) {
-        gap_m = std::min(gap_m, blocker.mean.head<2>().dot(u) - front_m);
+      if (!MayBlock(o, blocker.segment, true)) continue;
+      for (const CellEntry& own : cell_entries) {
+        if (out_.segment_object[own.segment] != o) continue;
+        gap_m = std::min(
+            gap_m, TravelToPoint(outlines_[own.segment], blocker.mean.head<2>(), u, margin_m));
       }
     }
     return gap_m;
@@ -617,10 +627,9 @@ class HypothesisBuilder {
       for (uint32_t r : object_cells_[o]) {
         const Eigen::Vector3i cell = VoxelOfKey(runs[r].key);
         if (InIgnoredBand(cell)) continue;  // and so is every cell of its row
-        const float front_m = FrontAlong(o, grid_.items(runs[r]), u);
         // The occupied cells 1 .. steps + 1 along u: the cells between hold nothing to meet.
         grid_.ForEachAlongRow(r, axis, sign, steps + 1, [&](uint32_t moved) {
-          const float gap_m = GapAlong(o, front_m, grid_.items(runs[moved]), u);
+          const float gap_m = GapAlong(o, grid_.items(runs[r]), grid_.items(runs[moved]), u);
           if (gap_m <= limits_.block_clearance_m) {
             ++hits;
             first_hit_m = std::min(first_hit_m, std::max(gap_m, 0.f));
@@ -703,6 +712,7 @@ class HypothesisBuilder {
   std::vector<std::set<int>> supporters_, load_;
   std::vector<std::vector<uint32_t>> object_cells_;  ///< run indices of each object's cells
   std::vector<std::vector<Eigen::Vector2f>> footprint_points_;
+  std::vector<std::vector<Eigen::Vector2f>> outlines_;  ///< per segment, empty unless movable
 };
 
 }  // namespace

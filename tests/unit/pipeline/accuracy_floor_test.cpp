@@ -53,12 +53,12 @@ TEST_P(AccuracyFloorTest, DefaultModelStaysAboveTheMeasuredFigures) {
   EXPECT_GE(table->average_weighted.recall, floor.min_weighted_recall) << shown.str();
 }
 
-// Measured (README, Accuracy): synthetic-office 77.9 / 78.3 positive, 92.3 / 92.0 weighted;
-// mosd-affordance 85.3 / 92.4 positive, 79.5 / 80.6 weighted.
+// Measured (README, Accuracy): synthetic-office 78.4 / 78.9 positive, 92.6 / 92.3 weighted;
+// mosd-affordance 86.5 / 91.8 positive, 81.0 / 81.5 weighted.
 INSTANTIATE_TEST_SUITE_P(
     SharedData, AccuracyFloorTest,
-    ::testing::Values(AccuracyFloor{"synthetic-office", 0.77, 0.77, 0.91, 0.91},
-                      AccuracyFloor{"mosd-affordance", 0.84, 0.91, 0.78, 0.79}),
+    ::testing::Values(AccuracyFloor{"synthetic-office", 0.78, 0.78, 0.92, 0.92},
+                      AccuracyFloor{"mosd-affordance", 0.85, 0.91, 0.80, 0.81}),
     [](const ::testing::TestParamInfo<AccuracyFloor>& info) {
       return info.param.data_set[0] == 's' ? std::string("synthetic_office")
                                            : std::string("mosd_affordance");

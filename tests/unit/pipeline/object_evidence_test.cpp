@@ -5,9 +5,14 @@
 #include <Eigen/Core>
 #include <cmath>
 #include <cstdint>
+#include <nlohmann/json.hpp>
+#include <string>
 #include <vector>
 
+#include "classifier_gbt/boosted_model.h"
+#include "features_context/grouping_model.h"
 #include "features_context/object_hypotheses.h"
+#include "features_context/segment_pairs.h"
 #include "hand_built_view.h"
 
 namespace affmap::plugins {
@@ -91,6 +96,74 @@ TEST(ObjectEvidenceTest, ATopThatReachesDownElsewhereStillBlocksTheBoxUnderIt) {
   const ViewHypotheses h = RuleHypotheses(view);
   ASSERT_NE(h.segment_object[0], h.segment_object[1]);
   EXPECT_GT(h.objects[h.segment_object[0]].lift_hits, 0);
+}
+
+TEST(ObjectEvidenceTest, APostBesideATopsEdgeBlocksOnlyThePushTowardsIt) {
+  HandBuiltView scene = HeadView();
+  // A top 0.4 x 0.4 m at 0.73 m whose left edge is at y = 0.205 m, and an upright post 13 mm
+  // beyond it (a chair back along a table's edge). Both share the 2 cm cells of y 0.20-0.22 m,
+  // so the voxel rows alone put the post 2 cm ahead of the top along x.
+  scene.AddSegment(FacePoints({1.005f, -0.195f, 0.73f}, {1.405f, 0.205f, 0.73f}, Face::kTop));
+  scene.AddSegment(FacePoints({1.2f, 0.218f, 0.60f}, {1.2f, 0.226f, 0.90f}, Face::kFront));
+  const affmap_segmented_view view = scene.Abi();
+  const ViewHypotheses h = RuleHypotheses(view);
+  ASSERT_NE(h.segment_object[0], h.segment_object[1]) << "the post is not the top's";
+  const ObjectHypothesis& top = h.objects[h.segment_object[0]];
+  EXPECT_EQ(top.push_hits[0], 0) << "the post is beside the forward path";
+  EXPECT_GT(top.push_free_m[0], ProfileLimits{}.block_clearance_m);
+  EXPECT_GT(top.push_hits[1], 0) << "the post is 13 mm to the left";
+  EXPECT_LT(top.push_free_m[1], 0.02f);
+}
+
+/// The side of an upright cylinder that faces the robot (the -x half), every 0.01 m in height.
+std::vector<Eigen::Vector3f> CylinderFront(const Eigen::Vector2f& centre, float radius_m,
+                                           float bottom_m, float top_m) {
+  std::vector<Eigen::Vector3f> points;
+  for (int a = 0; a <= 18; ++a) {
+    const float angle = static_cast<float>(M_PI * (0.5 + a / 18.0));  // 90 .. 270 degrees
+    for (float z = bottom_m; z <= top_m + 1e-4f; z += 0.01f) {
+      points.emplace_back(centre.x() + radius_m * std::cos(angle),
+                          centre.y() + radius_m * std::sin(angle), z);
+    }
+  }
+  return points;
+}
+
+/// A grouping model that parts every pair: trained on pairs that are never one object.
+GroupingModel PartingModel() {
+  const auto columns = static_cast<Eigen::Index>(PairFeatureNames().size());
+  const Eigen::MatrixXf rows = Eigen::MatrixXf::Random(8, columns);
+  const gbt::TargetMatrix same = gbt::TargetMatrix::Zero(8, 1);
+  gbt::BoostOptions options;
+  options.num_trees = 1;
+  GroupingModel model;
+  std::string error;
+  const auto file = GroupingModelToJson(gbt::TrainModel(rows, same, options), 0.3f, 0.25f,
+                                        nlohmann::json::object());
+  if (!model.Load(file, &error)) ADD_FAILURE() << error;
+  return model;
+}
+
+TEST(ObjectEvidenceTest, ACanTheRulesTakeForAPostStillRestsOnTheTableItStandsOn) {
+  HandBuiltView scene = HeadView();
+  // A can near a table top's rim: upright, thin and 0.12 m tall, the rules join it to the top
+  // as a backrest post on a seat. When a learned grouping parts them, the can rests on the
+  // table, which then neither blocks its pushes nor is free of load.
+  scene.AddSegment(FacePoints({1.0f, -0.3f, 0.72f}, {1.8f, 0.3f, 0.72f}, Face::kTop));
+  scene.AddSegment(CylinderFront({1.06f, 0.0f}, 0.03f, 0.725f, 0.845f));
+  const affmap_segmented_view view = scene.Abi();
+  const std::vector<SegmentStats> stats = ComputeSegmentStats(view);
+  const ViewHypotheses rules = RuleHypotheses(view);
+  ASSERT_EQ(rules.segment_object[0], rules.segment_object[1]) << "the rules join them";
+  const GroupingModel parting = PartingModel();
+  HypothesisConfig config;
+  config.grouping_model = &parting;
+  const ViewHypotheses h = BuildHypotheses(view, stats, ProfileLimits{}, config);
+  ASSERT_NE(h.segment_object[0], h.segment_object[1]) << "the parting model parts them";
+  const ObjectHypothesis& can = h.objects[h.segment_object[1]];
+  EXPECT_EQ(can.num_supporters, 1);
+  EXPECT_EQ(h.objects[h.segment_object[0]].num_load, 1);
+  for (int d = 0; d < 4; ++d) EXPECT_EQ(can.push_hits[d], 0) << "direction " << d;
 }
 
 }  // namespace

@@ -1,0 +1,65 @@
+// Known answers of the outline from above and its travel to a point
+// (plugins/features_context/segment_outline.h), on hand-computed squares and diamonds.
+#include "features_context/segment_outline.h"
+
+#include <gtest/gtest.h>
+
+#include <Eigen/Core>
+#include <cmath>
+#include <vector>
+
+namespace affmap::plugins {
+namespace {
+
+const Eigen::Vector2f kForward(1, 0), kLeft(0, 1);
+
+/// The unit square's corners, an interior point and a point on an edge.
+std::vector<Eigen::Vector2f> SquareWithExtras() {
+  return {{0, 0}, {1, 0}, {0.5f, 0.5f}, {1, 1}, {0, 1}, {0.5f, 0}, {1, 1}};
+}
+
+TEST(SegmentOutlineTest, HullKeepsTheCornersCounterClockwise) {
+  const std::vector<Eigen::Vector2f> hull = ConvexOutline(SquareWithExtras());
+  ASSERT_EQ(hull.size(), 4u);
+  EXPECT_EQ(hull[0], Eigen::Vector2f(0, 0));
+  EXPECT_EQ(hull[1], Eigen::Vector2f(1, 0));
+  EXPECT_EQ(hull[2], Eigen::Vector2f(1, 1));
+  EXPECT_EQ(hull[3], Eigen::Vector2f(0, 1));
+}
+
+TEST(SegmentOutlineTest, PointsOnALineKeepTheirEnds) {
+  const auto hull = ConvexOutline({{0, 0}, {0.5f, 0}, {1, 0}, {1, 0}});
+  ASSERT_EQ(hull.size(), 2u);
+  EXPECT_EQ(hull[0], Eigen::Vector2f(0, 0));
+  EXPECT_EQ(hull[1], Eigen::Vector2f(1, 0));
+  EXPECT_TRUE(ConvexOutline({}).empty());
+}
+
+TEST(SegmentOutlineTest, TravelIsTheGapAheadOfTheLeadingEdge) {
+  const auto square = ConvexOutline(SquareWithExtras());
+  EXPECT_NEAR(TravelToPoint(square, {1.05f, 0.5f}, kForward, 0.01f), 0.05f, 1e-6f);
+  EXPECT_NEAR(TravelToPoint(square, {0.5f, 1.07f}, kLeft, 0.01f), 0.07f, 1e-6f);
+  EXPECT_FLOAT_EQ(TravelToPoint(square, {0.995f, 0.5f}, kForward, 0.01f), 0.f)
+      << "within the margin behind the edge: touching";
+  EXPECT_NEAR(TravelToPoint(square, {1.05f, 1.005f}, kForward, 0.01f), 0.05f, 1e-6f)
+      << "within the margin beside the path";
+}
+
+TEST(SegmentOutlineTest, PointsBesideBehindOrOverTheOutlineAreNotMet) {
+  const auto square = ConvexOutline(SquareWithExtras());
+  EXPECT_TRUE(std::isinf(TravelToPoint(square, {1.05f, 1.02f}, kForward, 0.01f))) << "beside";
+  EXPECT_TRUE(std::isinf(TravelToPoint(square, {0.5f, 0.5f}, kForward, 0.01f))) << "over it";
+  EXPECT_TRUE(std::isinf(TravelToPoint(square, {-0.05f, 0.5f}, kForward, 0.01f))) << "behind";
+  EXPECT_TRUE(std::isinf(TravelToPoint({}, {1.05f, 0.5f}, kForward, 0.01f))) << "no outline";
+}
+
+TEST(SegmentOutlineTest, ASlantedEdgeLeadsWhereItCrossesThePointsLine) {
+  // A diamond with corners 1 m from its centre: at 0.5 m left of the centre its right-hand edge
+  // (from (1, 0) to (0, 1)) lies at x = 0.5.
+  const auto diamond = ConvexOutline({{1, 0}, {0, 1}, {-1, 0}, {0, -1}});
+  EXPECT_NEAR(TravelToPoint(diamond, {0.6f, 0.5f}, kForward, 0.01f), 0.1f, 1e-6f);
+  EXPECT_TRUE(std::isinf(TravelToPoint(diamond, {0.3f, 0.5f}, kForward, 0.01f)));
+}
+
+}  // namespace
+}  // namespace affmap::plugins
