@@ -380,8 +380,8 @@ class HypothesisBuilder {
   }
 
   /// The rule-based grouping: joins adjacent movable segments the rules take for parts of one
-  /// object, and lists as (lower, upper) in support every contact where one stands on the other,
-  /// joined or not (a contact inside one final object is no support).
+  /// object, and lists as (lower, upper) in support the contacts where one rests on the other,
+  /// frames the rules join included (a contact inside one final object is no support).
   UnionFind RuleComponents(std::span<const std::pair<uint32_t, uint32_t>> adjacent,
                            std::vector<std::pair<uint32_t, uint32_t>>& support) const {
     UnionFind components(stats_.size());
@@ -400,14 +400,14 @@ class HypothesisBuilder {
       }
       const uint32_t lower = order > 0 ? a : b, upper = order > 0 ? b : a;
       const float bar_width_m = limits_.grip_max_width_m;
-      // Kept even when the rules join the two: the learned grouping may part them again, and
-      // then the upper one rests on the lower (a can at a table's rim the rules took for a post).
-      support.emplace_back(lower, upper);
-      if (IsPostOnRim(stats_[lower], stats_[upper], bar_width_m) ||
-          IsCrossbarOnPost(stats_[lower], stats_[upper], bar_width_m) ||
-          !IsSupportContact(stats_[lower], stats_[upper])) {
-        components.Join(a, b);  // a frame (a backrest's posts on its seat), or a top on its legs
-      }
+      const bool frame = IsPostOnRim(stats_[lower], stats_[upper], bar_width_m) ||
+                         IsCrossbarOnPost(stats_[lower], stats_[upper], bar_width_m);
+      const bool rests = IsSupportContact(stats_[lower], stats_[upper]);
+      // A frame's contact is kept as support too: the learned grouping may part the two again,
+      // and then the upper one rests on the lower (a can at a table's rim the rules took for a
+      // post). A top over upright parts is not: parted, it is a table top over a chair's back.
+      if (rests) support.emplace_back(lower, upper);
+      if (frame || !rests) components.Join(a, b);  // a frame (a backrest on its seat) or a top
     }
     JoinLegsToSurfaces(components);
     return components;

@@ -21,8 +21,10 @@ bool ChordAt(const std::vector<Eigen::Vector2f>& outline, const Eigen::Vector2f&
     const Eigen::Vector2f& a = outline[i];
     const Eigen::Vector2f& b = outline[(i + 1) % n];
     const float wa = a.dot(left), wb = b.dot(left);
-    if (w < std::min(wa, wb) || w > std::max(wa, wb)) continue;
-    const float t = wa == wb ? 0.f : (w - wa) / (wb - wa);
+    // The tolerance keeps a w clamped to the outline's extent on its extreme corner's edges.
+    constexpr float kToleranceM = 1e-6f;
+    if (w < std::min(wa, wb) - kToleranceM || w > std::max(wa, wb) + kToleranceM) continue;
+    const float t = wa == wb ? 0.f : std::clamp((w - wa) / (wb - wa), 0.f, 1.f);
     const float along_a = a.dot(u), along_b = b.dot(u);
     const float lo = wa == wb ? std::min(along_a, along_b) : along_a + t * (along_b - along_a);
     const float hi = wa == wb ? std::max(along_a, along_b) : lo;
@@ -35,6 +37,7 @@ bool ChordAt(const std::vector<Eigen::Vector2f>& outline, const Eigen::Vector2f&
 }  // namespace
 
 std::vector<Eigen::Vector2f> ConvexOutline(std::vector<Eigen::Vector2f> points) {
+  std::erase_if(points, [](const Eigen::Vector2f& p) { return !p.allFinite(); });
   std::sort(points.begin(), points.end(), [](const Eigen::Vector2f& a, const Eigen::Vector2f& b) {
     return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y());
   });
@@ -57,7 +60,7 @@ std::vector<Eigen::Vector2f> ConvexOutline(std::vector<Eigen::Vector2f> points) 
 
 float TravelToPoint(const std::vector<Eigen::Vector2f>& outline, const Eigen::Vector2f& point,
                     const Eigen::Vector2f& u, float margin_m) {
-  if (outline.empty()) return INFINITY;
+  if (outline.empty() || !point.allFinite()) return INFINITY;
   const Eigen::Vector2f left(-u.y(), u.x());
   float w_min = INFINITY, w_max = -INFINITY;
   for (const Eigen::Vector2f& corner : outline) {

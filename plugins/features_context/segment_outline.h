@@ -8,14 +8,15 @@
 
 namespace affmap::plugins {
 
-/// The convex hull of the points, counter-clockwise, without repeated or collinear corners (one
-/// or two corners when the points are one point or on a line; empty for no points).
+/// The convex hull of the finite points, counter-clockwise, without repeated or collinear
+/// corners (one or two corners when the points are one point or on a line; empty for none).
 std::vector<Eigen::Vector2f> ConvexOutline(std::vector<Eigen::Vector2f> points);
 
 /// How far (metres, at least 0) the outline moves along the unit direction u before its leading
 /// edge reaches point: INFINITY when the point lies beside its path (more than margin_m beyond
 /// the outline across u), or more than margin_m behind the leading edge (a point over the
-/// outline's own footprint, or behind it, is not met by moving forward).
+/// outline's own footprint, or behind it, is not met by moving forward; nor is a point that is
+/// not finite).
 float TravelToPoint(const std::vector<Eigen::Vector2f>& outline, const Eigen::Vector2f& point,
                     const Eigen::Vector2f& u, float margin_m);
 

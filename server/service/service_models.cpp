@@ -214,7 +214,7 @@ void AffmapService::RunTraining(int64_t job_id, TrainRequest request) {
   file.training.segments = rows.truth.size();
   file.training.created_at = CurrentUtcTimestamp();
   file.parameters = classifier->parameters();
-  file.pipeline = PipelineRecord(runtime_->options().pipeline);
+  file.pipeline = runtime_->pipeline_record();
   if (!table2.is_null()) file.metrics = {{"cross_validation", table2}, {"folds", request.folds}};
   store::ModelRecord record;
   record.name = request.name.empty() ? "model of job " + std::to_string(job_id) : request.name;

@@ -53,8 +53,8 @@ TEST_P(AccuracyFloorTest, DefaultModelStaysAboveTheMeasuredFigures) {
   EXPECT_GE(table->average_weighted.recall, floor.min_weighted_recall) << shown.str();
 }
 
-// Measured (README, Accuracy): synthetic-office 78.4 / 78.9 positive, 92.6 / 92.3 weighted;
-// mosd-affordance 86.5 / 91.8 positive, 81.0 / 81.5 weighted.
+// Measured (README, Accuracy): synthetic-office 78.7 / 79.1 positive, 92.7 / 92.4 weighted;
+// mosd-affordance 86.2 / 92.0 positive, 80.5 / 81.4 weighted.
 INSTANTIATE_TEST_SUITE_P(
     SharedData, AccuracyFloorTest,
     ::testing::Values(AccuracyFloor{"synthetic-office", 0.78, 0.78, 0.92, 0.92},

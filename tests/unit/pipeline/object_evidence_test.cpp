@@ -144,6 +144,14 @@ GroupingModel PartingModel() {
   return model;
 }
 
+/// The hypotheses of a view under a grouping model that parts every pair.
+ViewHypotheses PartedHypotheses(const affmap_segmented_view& view) {
+  static const GroupingModel parting = PartingModel();
+  HypothesisConfig config;
+  config.grouping_model = &parting;
+  return BuildHypotheses(view, ComputeSegmentStats(view), ProfileLimits{}, config);
+}
+
 TEST(ObjectEvidenceTest, ACanTheRulesTakeForAPostStillRestsOnTheTableItStandsOn) {
   HandBuiltView scene = HeadView();
   // A can near a table top's rim: upright, thin and 0.12 m tall, the rules join it to the top
@@ -152,18 +160,32 @@ TEST(ObjectEvidenceTest, ACanTheRulesTakeForAPostStillRestsOnTheTableItStandsOn)
   scene.AddSegment(FacePoints({1.0f, -0.3f, 0.72f}, {1.8f, 0.3f, 0.72f}, Face::kTop));
   scene.AddSegment(CylinderFront({1.06f, 0.0f}, 0.03f, 0.725f, 0.845f));
   const affmap_segmented_view view = scene.Abi();
-  const std::vector<SegmentStats> stats = ComputeSegmentStats(view);
   const ViewHypotheses rules = RuleHypotheses(view);
   ASSERT_EQ(rules.segment_object[0], rules.segment_object[1]) << "the rules join them";
-  const GroupingModel parting = PartingModel();
-  HypothesisConfig config;
-  config.grouping_model = &parting;
-  const ViewHypotheses h = BuildHypotheses(view, stats, ProfileLimits{}, config);
+  const ViewHypotheses h = PartedHypotheses(view);
   ASSERT_NE(h.segment_object[0], h.segment_object[1]) << "the parting model parts them";
   const ObjectHypothesis& can = h.objects[h.segment_object[1]];
   EXPECT_EQ(can.num_supporters, 1);
   EXPECT_EQ(h.objects[h.segment_object[0]].num_load, 1);
   for (int d = 0; d < 4; ++d) EXPECT_EQ(can.push_hits[d], 0) << "direction " << d;
+}
+
+TEST(ObjectEvidenceTest, ATopOverAnUprightPartIsNotItsLoadOncePartedFromIt) {
+  HandBuiltView scene = HeadView();
+  // A chair's backrest ending 33 mm under a table top's edge, in the next 2 cm layer: the rules
+  // join them (a top on its upright parts). Parted by a grouping, the top is not the backrest's
+  // load (which would keep the table from blocking the chair), and it still blocks its lift.
+  scene.AddSegment(FacePoints({0.96f, -0.2f, 0.455f}, {0.96f, 0.2f, 0.725f}, Face::kFront));
+  scene.AddSegment(FacePoints({0.95f, -0.3f, 0.758f}, {1.75f, 0.3f, 0.758f}, Face::kTop));
+  const affmap_segmented_view view = scene.Abi();
+  const ViewHypotheses rules = RuleHypotheses(view);
+  ASSERT_EQ(rules.segment_object[0], rules.segment_object[1]) << "the rules join them";
+  const ViewHypotheses h = PartedHypotheses(view);
+  ASSERT_NE(h.segment_object[0], h.segment_object[1]) << "the parting model parts them";
+  const ObjectHypothesis& back = h.objects[h.segment_object[0]];
+  EXPECT_EQ(back.num_load, 0);
+  EXPECT_EQ(h.objects[h.segment_object[1]].num_supporters, 0);
+  EXPECT_GT(back.lift_hits, 0) << "the top over it blocks its lift";
 }
 
 }  // namespace

@@ -6,6 +6,7 @@
 
 #include <Eigen/Core>
 #include <cmath>
+#include <limits>
 #include <vector>
 
 namespace affmap::plugins {
@@ -59,6 +60,28 @@ TEST(SegmentOutlineTest, ASlantedEdgeLeadsWhereItCrossesThePointsLine) {
   const auto diamond = ConvexOutline({{1, 0}, {0, 1}, {-1, 0}, {0, -1}});
   EXPECT_NEAR(TravelToPoint(diamond, {0.6f, 0.5f}, kForward, 0.01f), 0.1f, 1e-6f);
   EXPECT_TRUE(std::isinf(TravelToPoint(diamond, {0.3f, 0.5f}, kForward, 0.01f)));
+}
+
+TEST(SegmentOutlineTest, PointAndLineOutlinesAndADiagonalPush) {
+  const std::vector<Eigen::Vector2f> point{{1, 1}};
+  EXPECT_NEAR(TravelToPoint(point, {1.04f, 1.005f}, kForward, 0.01f), 0.04f, 1e-6f);
+  EXPECT_TRUE(std::isinf(TravelToPoint(point, {1.04f, 1.02f}, kForward, 0.01f)));
+  // A bar across the push, from (0, 0) to (0, 1): every point in front of it within its length.
+  const auto bar = ConvexOutline({{0, 0}, {0, 1}});
+  EXPECT_NEAR(TravelToPoint(bar, {0.07f, 0.3f}, kForward, 0.01f), 0.07f, 1e-6f);
+  // The unit square pushed along the diagonal: its corner (1, 1) leads.
+  const Eigen::Vector2f diagonal = Eigen::Vector2f(1, 1).normalized();
+  const Eigen::Vector2f ahead = Eigen::Vector2f(1, 1) + 0.05f * diagonal;
+  EXPECT_NEAR(TravelToPoint(ConvexOutline(SquareWithExtras()), ahead, diagonal, 0.01f), 0.05f,
+              1e-5f);
+}
+
+TEST(SegmentOutlineTest, PointsThatAreNotFiniteAreLeftOut) {
+  const float nan = std::numeric_limits<float>::quiet_NaN();
+  std::vector<Eigen::Vector2f> points = SquareWithExtras();
+  points.emplace_back(nan, 0.5f);
+  EXPECT_EQ(ConvexOutline(points).size(), 4u);
+  EXPECT_TRUE(std::isinf(TravelToPoint(ConvexOutline(points), {nan, 0.5f}, kForward, 0.01f)));
 }
 
 }  // namespace
