@@ -381,7 +381,8 @@ class HypothesisBuilder {
 
   /// The rule-based grouping: joins adjacent movable segments the rules take for parts of one
   /// object, and lists as (lower, upper) in support the contacts where one rests on the other,
-  /// frames the rules join included (a contact inside one final object is no support).
+  /// posts the rules join to their seats included (a contact inside one final object is no
+  /// support).
   UnionFind RuleComponents(std::span<const std::pair<uint32_t, uint32_t>> adjacent,
                            std::vector<std::pair<uint32_t, uint32_t>>& support) const {
     UnionFind components(stats_.size());
@@ -403,9 +404,10 @@ class HypothesisBuilder {
       const bool frame = IsPostOnRim(stats_[lower], stats_[upper], bar_width_m) ||
                          IsCrossbarOnPost(stats_[lower], stats_[upper], bar_width_m);
       const bool rests = IsSupportContact(stats_[lower], stats_[upper]);
-      // A frame's contact is kept as support too: the learned grouping may part the two again,
-      // and then the upper one rests on the lower (a can at a table's rim the rules took for a
-      // post). A top over upright parts is not: parted, it is a table top over a chair's back.
+      // A post's contact on its seat is kept as support too: the learned grouping may part the
+      // two again, and then the upper one rests on the lower (a can at a table's rim the rules
+      // took for a post). A horizontal part over upright ones (a top, a flat crossbar) is not:
+      // parted, it is a table top over a chair's back, no load of the chair.
       if (rests) support.emplace_back(lower, upper);
       if (frame || !rests) components.Join(a, b);  // a frame (a backrest on its seat) or a top
     }

@@ -21,7 +21,8 @@ bool ChordAt(const std::vector<Eigen::Vector2f>& outline, const Eigen::Vector2f&
     const Eigen::Vector2f& a = outline[i];
     const Eigen::Vector2f& b = outline[(i + 1) % n];
     const float wa = a.dot(left), wb = b.dot(left);
-    // The tolerance keeps a w clamped to the outline's extent on its extreme corner's edges.
+    // A guard: a w clamped to the outline's extent stays on its extreme corner's edges even if
+    // the lateral values were rounded differently there.
     constexpr float kToleranceM = 1e-6f;
     if (w < std::min(wa, wb) - kToleranceM || w > std::max(wa, wb) + kToleranceM) continue;
     const float t = wa == wb ? 0.f : std::clamp((w - wa) / (wb - wa), 0.f, 1.f);
