@@ -29,7 +29,8 @@ struct RegressionTree {
 
 /// How trees are grown.
 struct TreeOptions {
-  int max_depth = 4;
+  /// Chosen on the generated scenes alone (README, "The boosted trees' depth").
+  int max_depth = 7;
   double l2 = 1.0;                 ///< lambda added to the hessian sum of a leaf
   double min_child_hessian = 1.0;  ///< smallest hessian sum a child may have
   double min_split_gain = 0.0;     ///< smallest loss reduction a split must bring

@@ -152,6 +152,16 @@ ViewHypotheses PartedHypotheses(const affmap_segmented_view& view) {
   return BuildHypotheses(view, ComputeSegmentStats(view), ProfileLimits{}, config);
 }
 
+/// PartedHypotheses of a view whose segments 0 and 1 the rules join; records a failure unless
+/// the rules join them and the parting model parts them.
+ViewHypotheses JoinedByRulesThenParted(const affmap_segmented_view& view) {
+  const ViewHypotheses rules = RuleHypotheses(view);
+  EXPECT_EQ(rules.segment_object[0], rules.segment_object[1]) << "the rules join them";
+  ViewHypotheses parted = PartedHypotheses(view);
+  EXPECT_NE(parted.segment_object[0], parted.segment_object[1]) << "the parting model parts them";
+  return parted;
+}
+
 TEST(ObjectEvidenceTest, ACanTheRulesTakeForAPostStillRestsOnTheTableItStandsOn) {
   HandBuiltView scene = HeadView();
   // A can near a table top's rim: upright, thin and 0.12 m tall, the rules join it to the top
@@ -159,11 +169,8 @@ TEST(ObjectEvidenceTest, ACanTheRulesTakeForAPostStillRestsOnTheTableItStandsOn)
   // table, which then neither blocks its pushes nor is free of load.
   scene.AddSegment(FacePoints({1.0f, -0.3f, 0.72f}, {1.8f, 0.3f, 0.72f}, Face::kTop));
   scene.AddSegment(CylinderFront({1.06f, 0.0f}, 0.03f, 0.725f, 0.845f));
-  const affmap_segmented_view view = scene.Abi();
-  const ViewHypotheses rules = RuleHypotheses(view);
-  ASSERT_EQ(rules.segment_object[0], rules.segment_object[1]) << "the rules join them";
-  const ViewHypotheses h = PartedHypotheses(view);
-  ASSERT_NE(h.segment_object[0], h.segment_object[1]) << "the parting model parts them";
+  const ViewHypotheses h = JoinedByRulesThenParted(scene.Abi());
+  ASSERT_FALSE(HasFailure());
   const ObjectHypothesis& can = h.objects[h.segment_object[1]];
   EXPECT_EQ(can.num_supporters, 1);
   EXPECT_EQ(h.objects[h.segment_object[0]].num_load, 1);
@@ -177,11 +184,8 @@ TEST(ObjectEvidenceTest, ATopOverAnUprightPartIsNotItsLoadOncePartedFromIt) {
   // load (which would keep the table from blocking the chair), and it still blocks its lift.
   scene.AddSegment(FacePoints({0.96f, -0.2f, 0.455f}, {0.96f, 0.2f, 0.725f}, Face::kFront));
   scene.AddSegment(FacePoints({0.95f, -0.3f, 0.758f}, {1.75f, 0.3f, 0.758f}, Face::kTop));
-  const affmap_segmented_view view = scene.Abi();
-  const ViewHypotheses rules = RuleHypotheses(view);
-  ASSERT_EQ(rules.segment_object[0], rules.segment_object[1]) << "the rules join them";
-  const ViewHypotheses h = PartedHypotheses(view);
-  ASSERT_NE(h.segment_object[0], h.segment_object[1]) << "the parting model parts them";
+  const ViewHypotheses h = JoinedByRulesThenParted(scene.Abi());
+  ASSERT_FALSE(HasFailure());
   const ObjectHypothesis& back = h.objects[h.segment_object[0]];
   EXPECT_EQ(back.num_load, 0);
   EXPECT_EQ(h.objects[h.segment_object[1]].num_supporters, 0);
