@@ -11,6 +11,23 @@ namespace {
 
 constexpr size_t kErrorCapacity = 512;
 
+/// Writes a plugin's row-major block (width values per segment) into its columns from
+/// first_column on, its rows filling the matrices of views [first_view, end_view) in turn;
+/// values that are not finite become 0.
+void CopyBlock(const std::vector<float>& block, size_t width, Eigen::Index first_column,
+               size_t first_view, size_t end_view, std::vector<Eigen::MatrixXf>& features) {
+  size_t row = 0;
+  for (size_t v = first_view; v < end_view; ++v) {
+    Eigen::MatrixXf& matrix = features[v];
+    for (Eigen::Index s = 0; s < matrix.rows(); ++s, ++row) {
+      for (size_t f = 0; f < width; ++f) {
+        const float value = block[row * width + f];
+        matrix(s, first_column + static_cast<Eigen::Index>(f)) = std::isfinite(value) ? value : 0.f;
+      }
+    }
+  }
+}
+
 }  // namespace
 
 Result<std::unique_ptr<FeaturePluginInstance>> FeaturePluginInstance::Create(
@@ -54,49 +71,84 @@ Status FeaturePluginInstance::Compute(const affmap_segmented_view& view, float* 
   return Status::Ok();
 }
 
+/// One plugin's work on one view: its block of num_segments x width values.
+struct FeatureExtractor::Task {
+  size_t plugin = 0;
+  const affmap_segmented_view* view = nullptr;
+  size_t first_view = 0;  ///< the block's rows are those of views [first_view, end_view)
+  size_t end_view = 1;
+  std::vector<float> block;
+  Status status;
+};
+
 Status FeatureExtractor::Add(const affmap_plugin_descriptor* descriptor,
-                             const std::string& config_json) {
+                             const std::string& config_json, FeatureScope scope) {
   auto plugin = FeaturePluginInstance::Create(descriptor, config_json);
   if (!plugin.ok()) return plugin.status();
+  first_column_.push_back(static_cast<Eigen::Index>(names_.size()));
   for (const auto& name : (*plugin)->feature_names()) names_.push_back(name);
   plugins_.push_back(std::move(plugin).value());
+  scopes_.push_back(scope);
   return Status::Ok();
 }
 
 Result<Eigen::MatrixXf> FeatureExtractor::Compute(const affmap_segmented_view& view) const {
-  Eigen::MatrixXf features(static_cast<Eigen::Index>(view.num_segments),
-                           static_cast<Eigen::Index>(names_.size()));
-  if (view.num_segments == 0) return features;  // nothing to describe
-  std::vector<std::vector<float>> blocks(plugins_.size());
-  std::vector<Status> statuses(plugins_.size());
+  std::vector<Task> tasks(plugins_.size());
+  for (size_t p = 0; p < plugins_.size(); ++p) tasks[p] = {p, &view, 0, 1, {}, Status::Ok()};
+  auto features = Run(tasks, {view.num_segments});
+  if (!features.ok()) return features.status();
+  return std::move(features->front());
+}
+
+Result<std::vector<Eigen::MatrixXf>> FeatureExtractor::ComputeScene(
+    const std::vector<affmap_segmented_view>& views, const affmap_segmented_view& joint) const {
+  std::vector<size_t> view_rows;
+  for (const auto& view : views) view_rows.push_back(view.num_segments);
+  if (std::accumulate(view_rows.begin(), view_rows.end(), size_t{0}) != joint.num_segments) {
+    return Status(ErrorCode::kInvalidArgument,
+                  "the joint view's segments are not those of the scene's views");
+  }
+  std::vector<Task> tasks;
+  for (size_t p = 0; p < plugins_.size(); ++p) {
+    if (scopes_[p] == FeatureScope::kScene) {
+      tasks.push_back({p, &joint, 0, views.size(), {}, Status::Ok()});
+      continue;
+    }
+    for (size_t v = 0; v < views.size(); ++v)
+      tasks.push_back({p, &views[v], v, v + 1, {}, Status::Ok()});
+  }
+  return Run(tasks, view_rows);
+}
+
+Result<std::vector<Eigen::MatrixXf>> FeatureExtractor::Run(
+    std::vector<Task>& tasks, const std::vector<size_t>& view_rows) const {
   // The slowest plugin of the last view starts first, so that the others share the other thread
   // instead of waiting behind it. The columns keep the plugins' order.
   // The times are copied first: other workers may update them while this one sorts, and a sort
   // needs one consistent order.
-  std::vector<float> last_ms(plugins_.size());
-  for (size_t p = 0; p < plugins_.size(); ++p) last_ms[p] = plugins_[p]->last_compute_ms();
-  std::vector<size_t> start_order(plugins_.size());
+  std::vector<float> last_ms(tasks.size());
+  for (size_t t = 0; t < tasks.size(); ++t)
+    last_ms[t] = plugins_[tasks[t].plugin]->last_compute_ms();
+  std::vector<size_t> start_order(tasks.size());
   std::iota(start_order.begin(), start_order.end(), 0);
   std::stable_sort(start_order.begin(), start_order.end(),
                    [&](size_t a, size_t b) { return last_ms[a] > last_ms[b]; });
-  sdk::ForEachIndex(plugins_.size(), threads_, [&](size_t i) {
-    const size_t p = start_order[i];
-    blocks[p].assign(view.num_segments * plugins_[p]->feature_names().size(), 0.f);
-    statuses[p] = plugins_[p]->Compute(view, blocks[p].data());
+  sdk::ForEachIndex(tasks.size(), threads_, [&](size_t i) {
+    Task& task = tasks[start_order[i]];
+    if (task.view->num_segments == 0) return;  // nothing to describe
+    const FeaturePluginInstance& plugin = *plugins_[task.plugin];
+    task.block.assign(task.view->num_segments * plugin.feature_names().size(), 0.f);
+    task.status = plugin.Compute(*task.view, task.block.data());
   });
-  Eigen::Index column = 0;
-  for (size_t p = 0; p < plugins_.size(); ++p) {
-    if (!statuses[p].ok()) return statuses[p];
-    const size_t width = plugins_[p]->feature_names().size();
-    const std::vector<float>& block = blocks[p];
-    for (size_t s = 0; s < view.num_segments; ++s) {
-      for (size_t f = 0; f < width; ++f) {
-        const float value = block[s * width + f];
-        features(static_cast<Eigen::Index>(s), column + static_cast<Eigen::Index>(f)) =
-            std::isfinite(value) ? value : 0.f;
-      }
-    }
-    column += static_cast<Eigen::Index>(width);
+  std::vector<Eigen::MatrixXf> features;
+  for (size_t rows : view_rows) {
+    features.emplace_back(static_cast<Eigen::Index>(rows),
+                          static_cast<Eigen::Index>(names_.size()));
+  }
+  for (const Task& task : tasks) {
+    if (!task.status.ok()) return task.status;
+    CopyBlock(task.block, plugins_[task.plugin]->feature_names().size(), first_column_[task.plugin],
+              task.first_view, task.end_view, features);
   }
   return features;
 }

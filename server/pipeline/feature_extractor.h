@@ -39,22 +39,41 @@ class FeaturePluginInstance {
   mutable std::atomic<float> last_compute_ms_{0.f};
 };
 
+/// What a feature plugin sees of a scene when it describes a segment.
+enum class FeatureScope {
+  kView,   ///< the segment's own view only
+  kScene,  ///< every view of the scene at once, in the one base frame they share
+};
+
 /// The ordered feature plugins of a pipeline.
 class FeatureExtractor {
  public:
   /// Adds a plugin; its features follow those of the plugins added before.
-  Status Add(const affmap_plugin_descriptor* descriptor, const std::string& config_json = "{}");
+  Status Add(const affmap_plugin_descriptor* descriptor, const std::string& config_json = "{}",
+             FeatureScope scope = FeatureScope::kView);
   /// All feature names, in column order.
   const std::vector<std::string>& feature_names() const { return names_; }
-  /// The features of every segment of a view: num_segments x feature_names().size().
+  /// The features of every segment of a view: num_segments x feature_names().size(). Every
+  /// plugin sees this view alone, whatever its scope.
   Result<Eigen::MatrixXf> Compute(const affmap_segmented_view& view) const;
+  /// The features of every segment of several views of one scene, one matrix per view. kView
+  /// plugins see each view alone; kScene plugins see `joint`, the views in one, whose segments
+  /// are those of views[0], then those of views[1], and so on.
+  Result<std::vector<Eigen::MatrixXf>> ComputeScene(const std::vector<affmap_segmented_view>& views,
+                                                    const affmap_segmented_view& joint) const;
   /// How many plugins may compute at once (1 runs them one after another on the caller's
   /// thread). Plugins' compute must be thread-safe, as the server already calls one instance
   /// from several upload workers.
   void set_threads(int threads) { threads_ = threads; }
 
  private:
+  struct Task;
+  Result<std::vector<Eigen::MatrixXf>> Run(std::vector<Task>& tasks,
+                                           const std::vector<size_t>& view_rows) const;
+
   std::vector<std::unique_ptr<FeaturePluginInstance>> plugins_;
+  std::vector<FeatureScope> scopes_;        ///< one per plugin
+  std::vector<Eigen::Index> first_column_;  ///< one per plugin
   std::vector<std::string> names_;
   int threads_ = 2;
 };

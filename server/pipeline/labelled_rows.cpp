@@ -23,9 +23,14 @@ struct RowBuffer {
   LabelledRows rows;
 };
 
-Status AddView(const Scene& scene, int scene_index, int view_index,
-               const FeatureExtractor& extractor, const PipelineConfig& config, RowBuffer& buffer) {
-  const SceneView& view = scene.views[view_index];
+/// A view read and segmented.
+struct SegmentedCloud {
+  Cloud cloud;
+  SegmentedView segmented;
+};
+
+Result<SegmentedCloud> ReadAndSegment(const Scene& scene, const SceneView& view,
+                                      const PipelineConfig& config) {
   auto cloud = ReadCloudFile(scene.folder / view.file);
   if (!cloud.ok())
     return Status(cloud.status().code(), view.file + ": " + cloud.status().message());
@@ -34,22 +39,49 @@ Status AddView(const Scene& scene, int scene_index, int view_index,
   }
   auto segmented = SegmentView(*cloud, view.T_base_sensor, scene.profile, config);
   if (!segmented.ok()) return segmented.status();
-  auto features = ComputeFeatures(*segmented, *cloud, extractor);
-  if (!features.ok()) return features.status();
-  const Segmentation& segmentation = segmented->segmentation;
-  const SegmentObjectPoints counts = CountSegmentObjectPoints(
-      segmentation.point_segment, cloud->label, static_cast<size_t>(segmentation.num_segments()));
+  return SegmentedCloud{std::move(cloud).value(), std::move(segmented).value()};
+}
+
+/// The rows of one view's scored segments.
+void AddViewRows(const Scene& scene, int scene_index, int view_index, const SegmentedCloud& view,
+                 const Eigen::MatrixXf& features, RowBuffer& buffer) {
+  const Segmentation& segmentation = view.segmented.segmentation;
+  const SegmentObjectPoints counts =
+      CountSegmentObjectPoints(segmentation.point_segment, view.cloud.label,
+                               static_cast<size_t>(segmentation.num_segments()));
   const std::vector<uint32_t> majority = MajorityObjects(counts);
   buffer.rows.segmentation.AddView(counts, majority,
                                    [&scene](uint32_t id) { return IsScored(scene, id); });
   for (size_t s = 0; s < majority.size(); ++s) {
     if (!IsScored(scene, majority[s])) continue;
     const SceneObject& object = *scene.FindObject(majority[s]);
-    const Eigen::VectorXf row = features->row(static_cast<Eigen::Index>(s)).transpose();
+    const Eigen::VectorXf row = features.row(static_cast<Eigen::Index>(s)).transpose();
     buffer.features.emplace_back(row.data(), row.data() + row.size());
     buffer.rows.truth.push_back(object.labels);
     buffer.rows.group.push_back(scene_index);
     buffer.rows.origin.push_back({scene_index, view_index, static_cast<int>(s), object.id});
+  }
+}
+
+/// Every view of a scene segmented, then featurised together (ComputeSceneFeatures).
+Status AddScene(const Scene& scene, int scene_index, const FeatureExtractor& extractor,
+                const PipelineConfig& config, RowBuffer& buffer) {
+  std::vector<SegmentedCloud> views;
+  for (const SceneView& view : scene.views) {
+    auto segmented = ReadAndSegment(scene, view, config);
+    if (!segmented.ok()) return segmented.status();
+    views.push_back(std::move(segmented).value());
+  }
+  std::vector<const SegmentedView*> segmented;
+  std::vector<const Cloud*> clouds;
+  for (const SegmentedCloud& view : views) {
+    segmented.push_back(&view.segmented);
+    clouds.push_back(&view.cloud);
+  }
+  auto features = ComputeSceneFeatures(segmented, clouds, extractor);
+  if (!features.ok()) return features.status();
+  for (size_t v = 0; v < views.size(); ++v) {
+    AddViewRows(scene, scene_index, static_cast<int>(v), views[v], (*features)[v], buffer);
   }
   return Status::Ok();
 }
@@ -77,10 +109,8 @@ Result<LabelledRows> BuildLabelledRows(const std::vector<std::filesystem::path>&
     }
     const int scene_index = static_cast<int>(buffer.rows.scene_names.size());
     buffer.rows.scene_names.push_back(scene->name);
-    for (int v = 0; v < static_cast<int>(scene->views.size()); ++v) {
-      if (Status s = AddView(*scene, scene_index, v, extractor, config, buffer); !s.ok()) {
-        return Status(s.code(), scene_folders[i].string() + ": " + s.message());
-      }
+    if (Status s = AddScene(*scene, scene_index, extractor, config, buffer); !s.ok()) {
+      return Status(s.code(), scene_folders[i].string() + ": " + s.message());
     }
     progress << "[" << (i + 1) << "/" << scene_folders.size() << "] " << scene->name << ": "
              << buffer.rows.truth.size() << " segments so far\n";

@@ -75,11 +75,12 @@ Result<PipelineConfig> PipelineConfigFromJson(const nlohmann::json& j) {
       config.color_features_json = value.dump();
     } else if (key == "features_context") {
       config.context_features_json = value.dump();
-    } else if (key == "use_color_features") {
+    } else if (key == "use_color_features" || key == "context_across_views") {
       if (!value.is_boolean()) {
-        return Status(ErrorCode::kInvalidValue, "use_color_features must be true or false");
+        return Status(ErrorCode::kInvalidValue, key + " must be true or false");
       }
-      config.use_color_features = value.get<bool>();
+      (key == "use_color_features" ? config.use_color_features : config.context_across_views) =
+          value.get<bool>();
     } else if (key == "threads") {
       if (!value.is_number_integer() || value.get<long long>() < 1 || value.get<long long>() > 16) {
         return Status(ErrorCode::kInvalidValue, "threads must be an integer in [1, 16]");

@@ -47,6 +47,7 @@ void AppendDifferences(const json* trained, const json* running, const std::stri
 nlohmann::json PipelineRecord(const PipelineConfig& config) {
   json record = {{"segmentation", SegmentationRecord(config.segmentation)},
                  {"use_color_features", config.use_color_features},
+                 {"context_across_views", config.context_across_views},
                  {"features_paper", PluginConfigRecord(config.paper_features_json)},
                  {"features_context", PluginConfigRecord(config.context_features_json)}};
   // The colour plugin's config matters only when it runs.

@@ -26,61 +26,116 @@ std::vector<Eigen::Vector3f> SamplesInWorld(const SegmentedView& view, int segme
 
 }  // namespace
 
-Result<ViewPrediction> PredictView(const Cloud& cloud, const Pose& T_base_sensor,
-                                   const RobotProfile& profile, const FeatureExtractor& extractor,
-                                   const AffordanceModel& model,
-                                   const ScenePredictionOptions& options,
-                                   SegmentedView* segmented_out,
-                                   Eigen::MatrixXf* features_out) {
+namespace {
+
+/// Scores every segment of a featurised view.
+Result<ViewPrediction> ScoreView(const Cloud& cloud, const SegmentedView& segmented,
+                                 const Eigen::MatrixXf& features, const AffordanceModel& model,
+                                 const ScenePredictionOptions& options, StageTimings timings) {
   ViewPrediction out;
   out.width = cloud.width;
   out.height = cloud.height;
-  auto segmented = SegmentView(cloud, T_base_sensor, profile, options.pipeline, &out.timings_ms);
-  if (!segmented.ok()) return segmented.status();
-  auto features = ComputeFeatures(*segmented, cloud, extractor, &out.timings_ms);
-  if (!features.ok()) return features.status();
+  out.timings_ms = std::move(timings);
   const auto start = std::chrono::steady_clock::now();
-  auto probabilities = model.Predict(*features);
+  auto probabilities = model.Predict(features);
   if (!probabilities.ok()) return probabilities.status();
   out.timings_ms["classify"] =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-  const Segmentation& segmentation = segmented->segmentation;
+  const Segmentation& segmentation = segmented.segmentation;
   for (int s = 0; s < segmentation.num_segments(); ++s) {
     SegmentPrediction segment;
     segment.id = s;
     segment.probabilities = (*probabilities)[s];
     segment.entropy = LabelEntropy(segment.probabilities, options.entropy_form);
-    segment.centroid_base = segmented->centroids_base[s];
+    segment.centroid_base = segmented.centroids_base[s];
     segment.num_points = segmentation.segment_point_counts[s];
     out.segments.push_back(segment);
   }
   out.point_segment = segmentation.point_segment;
+  return out;
+}
+
+}  // namespace
+
+Result<ViewPrediction> PredictView(const Cloud& cloud, const Pose& T_base_sensor,
+                                   const RobotProfile& profile, const FeatureExtractor& extractor,
+                                   const AffordanceModel& model,
+                                   const ScenePredictionOptions& options,
+                                   SegmentedView* segmented_out, Eigen::MatrixXf* features_out) {
+  StageTimings timings;
+  auto segmented = SegmentView(cloud, T_base_sensor, profile, options.pipeline, &timings);
+  if (!segmented.ok()) return segmented.status();
+  auto features = ComputeFeatures(*segmented, cloud, extractor, &timings);
+  if (!features.ok()) return features.status();
+  auto out = ScoreView(cloud, *segmented, *features, model, options, std::move(timings));
+  if (!out.ok()) return out.status();
   if (segmented_out != nullptr) *segmented_out = std::move(segmented).value();
   if (features_out != nullptr) *features_out = std::move(features).value();
   return out;
 }
 
+namespace {
+
+/// A view of a scene read and segmented, with the time its stages took.
+struct SegmentedSceneView {
+  Cloud cloud;
+  SegmentedView segmented;
+  StageTimings timings_ms;
+};
+
+Result<std::vector<SegmentedSceneView>> ReadAndSegmentViews(const Scene& scene,
+                                                            const PipelineConfig& config) {
+  std::vector<SegmentedSceneView> views(scene.views.size());
+  for (size_t v = 0; v < scene.views.size(); ++v) {
+    const SceneView& view = scene.views[v];
+    auto cloud = ReadCloudFile(scene.folder / view.file);
+    if (!cloud.ok())
+      return Status(cloud.status().code(), view.file + ": " + cloud.status().message());
+    auto segmented =
+        SegmentView(*cloud, view.T_base_sensor, scene.profile, config, &views[v].timings_ms);
+    if (!segmented.ok()) {
+      return Status(segmented.status().code(), view.file + ": " + segmented.status().message());
+    }
+    views[v].cloud = std::move(cloud).value();
+    views[v].segmented = std::move(segmented).value();
+  }
+  return views;
+}
+
+}  // namespace
+
 Result<ScenePrediction> PredictScene(const Scene& scene, const FeatureExtractor& extractor,
                                      const AffordanceModel& model,
                                      const ScenePredictionOptions& options) {
+  auto views = ReadAndSegmentViews(scene, options.pipeline);
+  if (!views.ok()) return views.status();
+  std::vector<const SegmentedView*> segmented;
+  std::vector<const Cloud*> clouds;
+  for (const SegmentedSceneView& view : *views) {
+    segmented.push_back(&view.segmented);
+    clouds.push_back(&view.cloud);
+  }
+  // The scene's views are featurised together: the time goes to the first view's record.
+  StageTimings* feature_timings = views->empty() ? nullptr : &views->front().timings_ms;
+  auto features = ComputeSceneFeatures(segmented, clouds, extractor, feature_timings);
+  if (!features.ok()) return features.status();
   ScenePrediction out;
   MultiViewMerger merger(options.merge);
   const Eigen::Isometry3f T_world_base = scene.T_world_base.ToIsometry().cast<float>();
   std::vector<LabelProbabilities> labels;
   std::vector<int64_t> members;
-  for (int v = 0; v < static_cast<int>(scene.views.size()); ++v) {
-    const SceneView& view = scene.views[v];
-    auto cloud = ReadCloudFile(scene.folder / view.file);
-    if (!cloud.ok()) return Status(cloud.status().code(), view.file + ": " + cloud.status().message());
-    SegmentedView segmented;
-    auto prediction = PredictView(*cloud, view.T_base_sensor, scene.profile, extractor, model,
-                                  options, &segmented);
-    if (!prediction.ok()) return Status(prediction.status().code(), view.file + ": " + prediction.status().message());
-    prediction->file = view.file;
+  for (int v = 0; v < static_cast<int>(views->size()); ++v) {
+    SegmentedSceneView& view = (*views)[v];
+    auto prediction = ScoreView(view.cloud, view.segmented, (*features)[v], model, options,
+                                std::move(view.timings_ms));
+    const std::string& file = scene.views[v].file;
+    if (!prediction.ok())
+      return Status(prediction.status().code(), file + ": " + prediction.status().message());
+    prediction->file = file;
     std::vector<ViewSegment> merge_segments;
     for (const SegmentPrediction& s : prediction->segments) {
-      merge_segments.push_back({s.id, SamplesInWorld(segmented, s.id, T_world_base), s.probabilities,
-                                static_cast<int64_t>(s.num_points)});
+      merge_segments.push_back({s.id, SamplesInWorld(view.segmented, s.id, T_world_base),
+                                s.probabilities, static_cast<int64_t>(s.num_points)});
       labels.push_back(s.probabilities);
       members.push_back(v * kMemberIdViewStride + s.id);
     }

@@ -65,7 +65,8 @@ Result<ViewPrediction> PredictView(const Cloud& cloud_sensor, const Pose& T_base
                                    SegmentedView* segmented_out = nullptr,
                                    Eigen::MatrixXf* features_out = nullptr);
 
-/// Predicts every view of a scene folder, merges objects across views and builds the tree.
+/// Predicts every view of a scene folder (featurised together, ComputeSceneFeatures), merges
+/// objects across views and builds the tree.
 Result<ScenePrediction> PredictScene(const Scene& scene, const FeatureExtractor& extractor,
                                      const AffordanceModel& model,
                                      const ScenePredictionOptions& options);

@@ -1,5 +1,6 @@
 #include "pipeline/view_pipeline.h"
 
+#include <algorithm>
 #include <chrono>
 #include <nlohmann/json.hpp>
 
@@ -90,7 +91,10 @@ Status AddPipelineFeatures(FeatureExtractor& extractor, const PipelineConfig& co
     if (descriptor == nullptr) {
       return Status(ErrorCode::kNotFound, "feature plugin " + name + " is not available");
     }
-    if (Status added = extractor.Add(descriptor, plugin_config); !added.ok()) return added;
+    const FeatureScope scope = name == "features_context" && config.context_across_views
+                                   ? FeatureScope::kScene
+                                   : FeatureScope::kView;
+    if (Status added = extractor.Add(descriptor, plugin_config, scope); !added.ok()) return added;
   }
   return Status::Ok();
 }
@@ -141,6 +145,59 @@ Result<Eigen::MatrixXf> ComputeFeatures(const SegmentedView& view, const Cloud& 
                                         const FeatureExtractor& extractor, StageTimings* timings) {
   StageTimer timer(timings, "features");
   return extractor.Compute(view.AbiView(cloud_sensor.rgb));
+}
+
+JointView JoinViews(const std::vector<const SegmentedView*>& views,
+                    const std::vector<const Cloud*>& clouds_sensor) {
+  JointView out;
+  SegmentedView& joint = out.view;
+  const bool every_view_coloured =
+      std::all_of(clouds_sensor.begin(), clouds_sensor.end(),
+                  [](const Cloud* c) { return c->has_rgb() && c->rgb.size() == c->size(); });
+  joint.segment_offsets.assign(1, 0);
+  if (!views.empty()) {
+    joint.sensor_origin_base = views.front()->sensor_origin_base;
+    joint.robot_profile_json = views.front()->robot_profile_json;
+  }
+  for (size_t v = 0; v < views.size(); ++v) {
+    const SegmentedView& view = *views[v];
+    const auto first_point = static_cast<uint32_t>(joint.points_base.size());
+    const uint32_t first_sample = joint.segment_offsets.back();
+    joint.points_base.insert(joint.points_base.end(), view.points_base.begin(),
+                             view.points_base.end());
+    joint.normals_base.insert(joint.normals_base.end(), view.normals_base.begin(),
+                              view.normals_base.end());
+    for (uint32_t index : view.segment_samples)
+      joint.segment_samples.push_back(first_point + index);
+    for (size_t s = 1; s < view.segment_offsets.size(); ++s) {
+      joint.segment_offsets.push_back(first_sample + view.segment_offsets[s]);
+    }
+    joint.centroids_base.insert(joint.centroids_base.end(), view.centroids_base.begin(),
+                                view.centroids_base.end());
+    if (every_view_coloured) {
+      out.rgb.insert(out.rgb.end(), clouds_sensor[v]->rgb.begin(), clouds_sensor[v]->rgb.end());
+    }
+  }
+  return out;
+}
+
+Result<std::vector<Eigen::MatrixXf>> ComputeSceneFeatures(
+    const std::vector<const SegmentedView*>& views, const std::vector<const Cloud*>& clouds_sensor,
+    const FeatureExtractor& extractor, StageTimings* timings) {
+  if (views.size() != clouds_sensor.size()) {
+    return Status(ErrorCode::kInvalidArgument, "one cloud per segmented view is needed");
+  }
+  if (views.size() == 1) {
+    auto features = ComputeFeatures(*views[0], *clouds_sensor[0], extractor, timings);
+    if (!features.ok()) return features.status();
+    return std::vector<Eigen::MatrixXf>{std::move(features).value()};
+  }
+  StageTimer timer(timings, "features");
+  std::vector<affmap_segmented_view> abi_views;
+  for (size_t v = 0; v < views.size(); ++v)
+    abi_views.push_back(views[v]->AbiView(clouds_sensor[v]->rgb));
+  const JointView joint = JoinViews(views, clouds_sensor);
+  return extractor.ComputeScene(abi_views, joint.view.AbiView(joint.rgb));
 }
 
 }  // namespace affmap

@@ -26,6 +26,10 @@ struct PipelineConfig {
   std::string color_features_json = "{}";    ///< configuration of features_color
   std::string context_features_json = "{}";  ///< configuration of features_context
   bool use_color_features = true;
+  /// features_context describes the segments of a scene's views with all of them at once (what
+  /// one view misses, another may show: the table top over a chair, the wall behind a box);
+  /// false: each view alone. A single view (a server upload) is always alone.
+  bool context_across_views = true;
   /// Threads for the work of one view that splits without changing its result: the organised
   /// segmentation's cells, normals and pixel assignment, the base transform, the feature plugins
   /// side by side, and features_context's per-object evidence (unless its config sets
@@ -34,8 +38,8 @@ struct PipelineConfig {
 };
 
 /// Reads {"segmentation": {...}, "features_paper": {...}, "features_color": {...},
-/// "features_context": {...}, "use_color_features": bool, "threads": int}; unknown keys are
-/// errors.
+/// "features_context": {...}, "use_color_features": bool, "context_across_views": bool,
+/// "threads": int}; unknown keys are errors.
 Result<PipelineConfig> PipelineConfigFromJson(const nlohmann::json& json);
 
 /// Every segmentation setting the config JSON takes (threads aside), by its key.
@@ -83,5 +87,22 @@ Result<SegmentedView> SegmentView(const Cloud& cloud_sensor, const Pose& T_base_
 Result<Eigen::MatrixXf> ComputeFeatures(const SegmentedView& view, const Cloud& cloud_sensor,
                                         const FeatureExtractor& extractor,
                                         StageTimings* timings = nullptr);
+
+/// The views of one scene as one segmented view: their points, normals and segments one after
+/// another (view 0's segments first), and their colours when every view has them. The sensor
+/// origin is view 0's: the views of a scene share the robot's pose and differ in the head's.
+struct JointView {
+  SegmentedView view;
+  std::vector<uint32_t> rgb;
+};
+JointView JoinViews(const std::vector<const SegmentedView*>& views,
+                    const std::vector<const Cloud*>& clouds_sensor);
+
+/// Features of every segment of a scene's views (one matrix per view): the scene-scoped plugins
+/// (features_context, when context_across_views) see every view at once, the others each view
+/// alone. One view gives what ComputeFeatures gives.
+Result<std::vector<Eigen::MatrixXf>> ComputeSceneFeatures(
+    const std::vector<const SegmentedView*>& views, const std::vector<const Cloud*>& clouds_sensor,
+    const FeatureExtractor& extractor, StageTimings* timings = nullptr);
 
 }  // namespace affmap

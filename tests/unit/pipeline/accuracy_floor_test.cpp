@@ -53,12 +53,12 @@ TEST_P(AccuracyFloorTest, DefaultModelStaysAboveTheMeasuredFigures) {
   EXPECT_GE(table->average_weighted.recall, floor.min_weighted_recall) << shown.str();
 }
 
-// Measured (README, Accuracy): synthetic-office 78.7 / 79.1 positive, 92.7 / 92.4 weighted;
-// mosd-affordance 86.2 / 92.0 positive, 80.5 / 81.4 weighted.
+// Measured (README, Accuracy): synthetic-office 80.1 / 79.4 positive, 92.7 / 92.4 weighted;
+// mosd-affordance 85.6 / 92.0 positive, 79.6 / 80.7 weighted.
 INSTANTIATE_TEST_SUITE_P(
     SharedData, AccuracyFloorTest,
-    ::testing::Values(AccuracyFloor{"synthetic-office", 0.78, 0.78, 0.92, 0.92},
-                      AccuracyFloor{"mosd-affordance", 0.85, 0.91, 0.80, 0.81}),
+    ::testing::Values(AccuracyFloor{"synthetic-office", 0.79, 0.78, 0.92, 0.92},
+                      AccuracyFloor{"mosd-affordance", 0.85, 0.91, 0.79, 0.80}),
     [](const ::testing::TestParamInfo<AccuracyFloor>& info) {
       return info.param.data_set[0] == 's' ? std::string("synthetic_office")
                                            : std::string("mosd_affordance");

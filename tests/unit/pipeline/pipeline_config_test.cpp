@@ -23,6 +23,7 @@ TEST(PipelineConfigTest, EmptyObjectGivesTheDefaults) {
   ASSERT_TRUE(config.ok()) << config.status().ToString();
   EXPECT_EQ(config->threads, 2);
   EXPECT_TRUE(config->use_color_features);
+  EXPECT_TRUE(config->context_across_views);
   EXPECT_EQ(config->segmentation.grid_step_px, SegmentationConfig{}.grid_step_px);
 }
 
@@ -30,10 +31,12 @@ TEST(PipelineConfigTest, ReadsThreadsColourAndSegmentationKeys) {
   auto config = PipelineConfigFromJson(
       {{"threads", 3},
        {"use_color_features", false},
+       {"context_across_views", false},
        {"segmentation", {{"smoothness_angle_deg", 5.5}, {"min_segment_points", 40}}}});
   ASSERT_TRUE(config.ok()) << config.status().ToString();
   EXPECT_EQ(config->threads, 3);
   EXPECT_FALSE(config->use_color_features);
+  EXPECT_FALSE(config->context_across_views);
   EXPECT_DOUBLE_EQ(config->segmentation.smoothness_angle_deg, 5.5);
   EXPECT_EQ(config->segmentation.min_segment_points, 40);
 }
@@ -50,6 +53,8 @@ TEST(PipelineConfigTest, RefusesBadThreadCounts) {
 TEST(PipelineConfigTest, RefusesUnknownKeysAndWrongTypes) {
   EXPECT_NE(RefusalOf({{"thread", 2}}).find("\"thread\""), std::string::npos);
   EXPECT_NE(RefusalOf({{"use_color_features", 1}}).find("use_color_features"), std::string::npos);
+  EXPECT_NE(RefusalOf({{"context_across_views", "yes"}}).find("context_across_views"),
+            std::string::npos);
   EXPECT_NE(RefusalOf({{"segmentation", {{"min_segment_points", 40.5}}}}).find("integer"),
             std::string::npos);
   EXPECT_NE(RefusalOf(json::array()).find("object"), std::string::npos);

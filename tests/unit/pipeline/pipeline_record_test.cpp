@@ -22,6 +22,7 @@ TEST(PipelineRecordTest, HoldsEverySegmentationSettingAndThePluginConfigsWithout
   EXPECT_DOUBLE_EQ(record["segmentation"]["smoothness_angle_deg"].get<double>(), 7.0);
   EXPECT_FALSE(record["segmentation"].contains("threads"));
   EXPECT_EQ(record["use_color_features"], true);
+  EXPECT_EQ(record["context_across_views"], true);
   EXPECT_EQ(record["features_paper"], nlohmann::json::object());
   EXPECT_EQ(record["features_context"], (nlohmann::json{{"grouping", "rules"}}));
 }
