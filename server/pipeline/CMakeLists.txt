@@ -14,6 +14,7 @@ add_library(affmap_pipeline STATIC
   pipeline_config_json.cpp
   pipeline_record.cpp
   scene_prediction.cpp
+  scene_views.cpp
   view_pipeline.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/embedded_model.cpp
 )

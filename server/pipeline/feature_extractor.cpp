@@ -1,8 +1,10 @@
 #include "pipeline/feature_extractor.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <numeric>
+#include <string>
 
 #include "sdk/parallel.h"
 
@@ -108,22 +110,30 @@ Result<std::vector<Eigen::MatrixXf>> FeatureExtractor::ComputeScene(
     return Status(ErrorCode::kInvalidArgument,
                   "the joint view's segments are not those of the scene's views");
   }
+  // The scene-wide tasks come first: before any time is known, they are the longest.
   std::vector<Task> tasks;
   for (size_t p = 0; p < plugins_.size(); ++p) {
     if (scopes_[p] == FeatureScope::kScene) {
       tasks.push_back({p, &joint, 0, views.size(), {}, Status::Ok()});
-      continue;
     }
-    for (size_t v = 0; v < views.size(); ++v)
+  }
+  for (size_t p = 0; p < plugins_.size(); ++p) {
+    if (scopes_[p] == FeatureScope::kScene) continue;
+    for (size_t v = 0; v < views.size(); ++v) {
       tasks.push_back({p, &views[v], v, v + 1, {}, Status::Ok()});
+    }
   }
   return Run(tasks, view_rows);
 }
 
+bool FeatureExtractor::has_scene_plugins() const {
+  return std::find(scopes_.begin(), scopes_.end(), FeatureScope::kScene) != scopes_.end();
+}
+
 Result<std::vector<Eigen::MatrixXf>> FeatureExtractor::Run(
     std::vector<Task>& tasks, const std::vector<size_t>& view_rows) const {
-  // The slowest plugin of the last view starts first, so that the others share the other thread
-  // instead of waiting behind it. The columns keep the plugins' order.
+  // The task whose plugin was slowest last time starts first, so that the others share the other
+  // threads instead of waiting behind it. The columns keep the plugins' order.
   // The times are copied first: other workers may update them while this one sorts, and a sort
   // needs one consistent order.
   std::vector<float> last_ms(tasks.size());
@@ -146,7 +156,13 @@ Result<std::vector<Eigen::MatrixXf>> FeatureExtractor::Run(
                           static_cast<Eigen::Index>(names_.size()));
   }
   for (const Task& task : tasks) {
-    if (!task.status.ok()) return task.status;
+    if (!task.status.ok()) {
+      if (view_rows.size() < 2) return task.status;
+      const std::string where = task.end_view - task.first_view == 1
+                                    ? "view " + std::to_string(task.first_view)
+                                    : std::string("the scene's views together");
+      return Status(task.status.code(), where + ": " + task.status.message());
+    }
     CopyBlock(task.block, plugins_[task.plugin]->feature_names().size(), first_column_[task.plugin],
               task.first_view, task.end_view, features);
   }

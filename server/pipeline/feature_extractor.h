@@ -1,5 +1,6 @@
-// The feature plugins of a pipeline, run side by side on up to two threads (the slowest first);
-// their columns concatenated in the order they were added.
+// The feature plugins of a pipeline; their columns concatenated in the order they were added.
+// The work, one task per plugin and view (or per scene-scoped plugin and scene), runs on up to
+// `threads` threads, the slowest first.
 #pragma once
 
 #include <Eigen/Core>
@@ -48,7 +49,8 @@ enum class FeatureScope {
 /// The ordered feature plugins of a pipeline.
 class FeatureExtractor {
  public:
-  /// Adds a plugin; its features follow those of the plugins added before.
+  /// Adds a plugin; its features follow those of the plugins added before. `scope` says what it
+  /// sees in ComputeScene.
   Status Add(const affmap_plugin_descriptor* descriptor, const std::string& config_json = "{}",
              FeatureScope scope = FeatureScope::kView);
   /// All feature names, in column order.
@@ -61,9 +63,11 @@ class FeatureExtractor {
   /// are those of views[0], then those of views[1], and so on.
   Result<std::vector<Eigen::MatrixXf>> ComputeScene(const std::vector<affmap_segmented_view>& views,
                                                     const affmap_segmented_view& joint) const;
-  /// How many plugins may compute at once (1 runs them one after another on the caller's
-  /// thread). Plugins' compute must be thread-safe, as the server already calls one instance
-  /// from several upload workers.
+  /// True when a plugin was added with FeatureScope::kScene.
+  bool has_scene_plugins() const;
+  /// How many tasks may compute at once (1 runs them one after another on the caller's thread).
+  /// Plugins' compute must be thread-safe: ComputeScene runs one instance on several views at
+  /// once, and the server calls one instance from several upload workers.
   void set_threads(int threads) { threads_ = threads; }
 
  private:

@@ -3,7 +3,7 @@
 #include <nlohmann/json.hpp>
 #include <ostream>
 
-#include "cloud_io/cloud_decode.h"
+#include "pipeline/scene_views.h"
 
 namespace affmap {
 namespace {
@@ -23,31 +23,12 @@ struct RowBuffer {
   LabelledRows rows;
 };
 
-/// A view read and segmented.
-struct SegmentedCloud {
-  Cloud cloud;
-  SegmentedView segmented;
-};
-
-Result<SegmentedCloud> ReadAndSegment(const Scene& scene, const SceneView& view,
-                                      const PipelineConfig& config) {
-  auto cloud = ReadCloudFile(scene.folder / view.file);
-  if (!cloud.ok())
-    return Status(cloud.status().code(), view.file + ": " + cloud.status().message());
-  if (!cloud->has_label()) {
-    return Status(ErrorCode::kInvalidArgument, view.file + " has no label field");
-  }
-  auto segmented = SegmentView(*cloud, view.T_base_sensor, scene.profile, config);
-  if (!segmented.ok()) return segmented.status();
-  return SegmentedCloud{std::move(cloud).value(), std::move(segmented).value()};
-}
-
 /// The rows of one view's scored segments.
 void AddViewRows(const Scene& scene, int scene_index, int view_index, const SegmentedCloud& view,
                  const Eigen::MatrixXf& features, RowBuffer& buffer) {
   const Segmentation& segmentation = view.segmented.segmentation;
   const SegmentObjectPoints counts =
-      CountSegmentObjectPoints(segmentation.point_segment, view.cloud.label,
+      CountSegmentObjectPoints(segmentation.point_segment, view.cloud_sensor.label,
                                static_cast<size_t>(segmentation.num_segments()));
   const std::vector<uint32_t> majority = MajorityObjects(counts);
   buffer.rows.segmentation.AddView(counts, majority,
@@ -66,22 +47,17 @@ void AddViewRows(const Scene& scene, int scene_index, int view_index, const Segm
 /// Every view of a scene segmented, then featurised together (ComputeSceneFeatures).
 Status AddScene(const Scene& scene, int scene_index, const FeatureExtractor& extractor,
                 const PipelineConfig& config, RowBuffer& buffer) {
-  std::vector<SegmentedCloud> views;
-  for (const SceneView& view : scene.views) {
-    auto segmented = ReadAndSegment(scene, view, config);
-    if (!segmented.ok()) return segmented.status();
-    views.push_back(std::move(segmented).value());
+  auto views = ReadSegmentedViews(scene, config);
+  if (!views.ok()) return views.status();
+  for (size_t v = 0; v < views->size(); ++v) {
+    if (!(*views)[v].cloud_sensor.has_label()) {
+      return Status(ErrorCode::kInvalidArgument, scene.views[v].file + " has no label field");
+    }
   }
-  std::vector<const SegmentedView*> segmented;
-  std::vector<const Cloud*> clouds;
-  for (const SegmentedCloud& view : views) {
-    segmented.push_back(&view.segmented);
-    clouds.push_back(&view.cloud);
-  }
-  auto features = ComputeSceneFeatures(segmented, clouds, extractor);
+  auto features = ComputeSceneFeatures(*views, extractor);
   if (!features.ok()) return features.status();
-  for (size_t v = 0; v < views.size(); ++v) {
-    AddViewRows(scene, scene_index, static_cast<int>(v), views[v], (*features)[v], buffer);
+  for (size_t v = 0; v < views->size(); ++v) {
+    AddViewRows(scene, scene_index, static_cast<int>(v), (*views)[v], (*features)[v], buffer);
   }
   return Status::Ok();
 }

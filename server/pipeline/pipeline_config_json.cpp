@@ -51,6 +51,13 @@ Status ReadSegmentation(const nlohmann::json& j, SegmentationConfig& config) {
   return config.Validate();
 }
 
+/// Reads a true/false key into out, or names the key.
+Status ReadBool(const std::string& key, const nlohmann::json& value, bool& out) {
+  if (!value.is_boolean()) return Status(ErrorCode::kInvalidValue, key + " must be true or false");
+  out = value.get<bool>();
+  return Status::Ok();
+}
+
 }  // namespace
 
 nlohmann::json SegmentationRecord(const SegmentationConfig& config) {
@@ -75,12 +82,10 @@ Result<PipelineConfig> PipelineConfigFromJson(const nlohmann::json& j) {
       config.color_features_json = value.dump();
     } else if (key == "features_context") {
       config.context_features_json = value.dump();
-    } else if (key == "use_color_features" || key == "context_across_views") {
-      if (!value.is_boolean()) {
-        return Status(ErrorCode::kInvalidValue, key + " must be true or false");
-      }
-      (key == "use_color_features" ? config.use_color_features : config.context_across_views) =
-          value.get<bool>();
+    } else if (key == "use_color_features") {
+      if (Status s = ReadBool(key, value, config.use_color_features); !s.ok()) return s;
+    } else if (key == "context_across_views") {
+      if (Status s = ReadBool(key, value, config.context_across_views); !s.ok()) return s;
     } else if (key == "threads") {
       if (!value.is_number_integer() || value.get<long long>() < 1 || value.get<long long>() > 16) {
         return Status(ErrorCode::kInvalidValue, "threads must be an integer in [1, 16]");

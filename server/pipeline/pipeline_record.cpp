@@ -68,6 +68,8 @@ std::vector<std::string> PipelineDifferences(const ModelFile& model,
   if (!model.pipeline.is_object() || model.pipeline.empty()) return differences;
   json trained = model.pipeline;
   json record = running_record;
+  // Records written before the key came in were trained with each view alone.
+  if (!trained.contains("context_across_views")) trained["context_across_views"] = false;
   // Colour on one side only is reported once, as use_color_features.
   if (!trained.contains("features_color") || !record.contains("features_color")) {
     trained.erase("features_color");

@@ -13,15 +13,16 @@
 namespace affmap {
 
 /// What decides the feature values: every segmentation setting, whether colour features are on,
-/// and each feature plugin's config as given ({} for its defaults; the colour plugin's only when
-/// it runs). A plugin's top-level "threads" is left out: thread counts do not change a result.
-/// A plugin key given with its default value still differs from the key left out: only the
-/// plugin knows its defaults.
+/// whether the context plugin sees a scene's views together, and each feature plugin's config as
+/// given ({} for its defaults; the colour plugin's only when it runs). A plugin's top-level
+/// "threads" is left out: thread counts do not change a result. A plugin key given with its default
+/// value still differs from the key left out: only the plugin knows its defaults.
 nlohmann::json PipelineRecord(const PipelineConfig& config);
 
 /// One line per setting that differs between a model's record and the running pipeline's,
 /// e.g. `features_context.grouping: trained with "rules", this run uses its default`; empty
-/// when they agree or when the model file predates the record.
+/// when they agree or when the model file predates the record. A record without
+/// context_across_views (older files) counts as trained with false.
 std::vector<std::string> PipelineDifferences(const ModelFile& model, const PipelineConfig& running);
 
 /// The same against a running pipeline's record (PipelineRecord), computed once by a caller

@@ -3,7 +3,7 @@
 #include <chrono>
 #include <nlohmann/json.hpp>
 
-#include "cloud_io/cloud_decode.h"
+#include "pipeline/scene_views.h"
 
 namespace affmap {
 namespace {
@@ -23,10 +23,6 @@ std::vector<Eigen::Vector3f> SamplesInWorld(const SegmentedView& view, int segme
   }
   return points;
 }
-
-}  // namespace
-
-namespace {
 
 /// Scores every segment of a featurised view.
 Result<ViewPrediction> ScoreView(const Cloud& cloud, const SegmentedView& segmented,
@@ -74,50 +70,15 @@ Result<ViewPrediction> PredictView(const Cloud& cloud, const Pose& T_base_sensor
   return out;
 }
 
-namespace {
-
-/// A view of a scene read and segmented, with the time its stages took.
-struct SegmentedSceneView {
-  Cloud cloud;
-  SegmentedView segmented;
-  StageTimings timings_ms;
-};
-
-Result<std::vector<SegmentedSceneView>> ReadAndSegmentViews(const Scene& scene,
-                                                            const PipelineConfig& config) {
-  std::vector<SegmentedSceneView> views(scene.views.size());
-  for (size_t v = 0; v < scene.views.size(); ++v) {
-    const SceneView& view = scene.views[v];
-    auto cloud = ReadCloudFile(scene.folder / view.file);
-    if (!cloud.ok())
-      return Status(cloud.status().code(), view.file + ": " + cloud.status().message());
-    auto segmented =
-        SegmentView(*cloud, view.T_base_sensor, scene.profile, config, &views[v].timings_ms);
-    if (!segmented.ok()) {
-      return Status(segmented.status().code(), view.file + ": " + segmented.status().message());
-    }
-    views[v].cloud = std::move(cloud).value();
-    views[v].segmented = std::move(segmented).value();
-  }
-  return views;
-}
-
-}  // namespace
-
 Result<ScenePrediction> PredictScene(const Scene& scene, const FeatureExtractor& extractor,
                                      const AffordanceModel& model,
                                      const ScenePredictionOptions& options) {
-  auto views = ReadAndSegmentViews(scene, options.pipeline);
+  std::vector<StageTimings> timings;
+  auto views = ReadSegmentedViews(scene, options.pipeline, &timings);
   if (!views.ok()) return views.status();
-  std::vector<const SegmentedView*> segmented;
-  std::vector<const Cloud*> clouds;
-  for (const SegmentedSceneView& view : *views) {
-    segmented.push_back(&view.segmented);
-    clouds.push_back(&view.cloud);
-  }
   // The scene's views are featurised together: the time goes to the first view's record.
-  StageTimings* feature_timings = views->empty() ? nullptr : &views->front().timings_ms;
-  auto features = ComputeSceneFeatures(segmented, clouds, extractor, feature_timings);
+  auto features =
+      ComputeSceneFeatures(*views, extractor, timings.empty() ? nullptr : &timings.front());
   if (!features.ok()) return features.status();
   ScenePrediction out;
   MultiViewMerger merger(options.merge);
@@ -125,9 +86,9 @@ Result<ScenePrediction> PredictScene(const Scene& scene, const FeatureExtractor&
   std::vector<LabelProbabilities> labels;
   std::vector<int64_t> members;
   for (int v = 0; v < static_cast<int>(views->size()); ++v) {
-    SegmentedSceneView& view = (*views)[v];
-    auto prediction = ScoreView(view.cloud, view.segmented, (*features)[v], model, options,
-                                std::move(view.timings_ms));
+    const SegmentedCloud& view = (*views)[v];
+    auto prediction = ScoreView(view.cloud_sensor, view.segmented, (*features)[v], model, options,
+                                std::move(timings[v]));
     const std::string& file = scene.views[v].file;
     if (!prediction.ok())
       return Status(prediction.status().code(), file + ": " + prediction.status().message());

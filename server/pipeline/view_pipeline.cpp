@@ -147,20 +147,21 @@ Result<Eigen::MatrixXf> ComputeFeatures(const SegmentedView& view, const Cloud& 
   return extractor.Compute(view.AbiView(cloud_sensor.rgb));
 }
 
-JointView JoinViews(const std::vector<const SegmentedView*>& views,
-                    const std::vector<const Cloud*>& clouds_sensor) {
+JointView JoinViews(const std::vector<SegmentedCloud>& views) {
   JointView out;
   SegmentedView& joint = out.view;
   const bool every_view_coloured =
-      std::all_of(clouds_sensor.begin(), clouds_sensor.end(),
-                  [](const Cloud* c) { return c->has_rgb() && c->rgb.size() == c->size(); });
+      std::all_of(views.begin(), views.end(), [](const SegmentedCloud& v) {
+        return v.cloud_sensor.has_rgb() &&
+               v.cloud_sensor.rgb.size() == v.segmented.points_base.size();
+      });
   joint.segment_offsets.assign(1, 0);
   if (!views.empty()) {
-    joint.sensor_origin_base = views.front()->sensor_origin_base;
-    joint.robot_profile_json = views.front()->robot_profile_json;
+    joint.sensor_origin_base = views.front().segmented.sensor_origin_base;
+    joint.robot_profile_json = views.front().segmented.robot_profile_json;
   }
-  for (size_t v = 0; v < views.size(); ++v) {
-    const SegmentedView& view = *views[v];
+  for (const SegmentedCloud& each : views) {
+    const SegmentedView& view = each.segmented;
     const auto first_point = static_cast<uint32_t>(joint.points_base.size());
     const uint32_t first_sample = joint.segment_offsets.back();
     joint.points_base.insert(joint.points_base.end(), view.points_base.begin(),
@@ -175,28 +176,30 @@ JointView JoinViews(const std::vector<const SegmentedView*>& views,
     joint.centroids_base.insert(joint.centroids_base.end(), view.centroids_base.begin(),
                                 view.centroids_base.end());
     if (every_view_coloured) {
-      out.rgb.insert(out.rgb.end(), clouds_sensor[v]->rgb.begin(), clouds_sensor[v]->rgb.end());
+      out.rgb.insert(out.rgb.end(), each.cloud_sensor.rgb.begin(), each.cloud_sensor.rgb.end());
     }
   }
   return out;
 }
 
-Result<std::vector<Eigen::MatrixXf>> ComputeSceneFeatures(
-    const std::vector<const SegmentedView*>& views, const std::vector<const Cloud*>& clouds_sensor,
-    const FeatureExtractor& extractor, StageTimings* timings) {
-  if (views.size() != clouds_sensor.size()) {
-    return Status(ErrorCode::kInvalidArgument, "one cloud per segmented view is needed");
-  }
-  if (views.size() == 1) {
-    auto features = ComputeFeatures(*views[0], *clouds_sensor[0], extractor, timings);
-    if (!features.ok()) return features.status();
-    return std::vector<Eigen::MatrixXf>{std::move(features).value()};
+Result<std::vector<Eigen::MatrixXf>> ComputeSceneFeatures(const std::vector<SegmentedCloud>& views,
+                                                          const FeatureExtractor& extractor,
+                                                          StageTimings* timings) {
+  if (views.size() == 1 || !extractor.has_scene_plugins()) {
+    std::vector<Eigen::MatrixXf> out;
+    for (const SegmentedCloud& view : views) {
+      auto features = ComputeFeatures(view.segmented, view.cloud_sensor, extractor, timings);
+      if (!features.ok()) return features.status();
+      out.push_back(std::move(features).value());
+    }
+    return out;
   }
   StageTimer timer(timings, "features");
   std::vector<affmap_segmented_view> abi_views;
-  for (size_t v = 0; v < views.size(); ++v)
-    abi_views.push_back(views[v]->AbiView(clouds_sensor[v]->rgb));
-  const JointView joint = JoinViews(views, clouds_sensor);
+  for (const SegmentedCloud& view : views) {
+    abi_views.push_back(view.segmented.AbiView(view.cloud_sensor.rgb));
+  }
+  const JointView joint = JoinViews(views);
   return extractor.ComputeScene(abi_views, joint.view.AbiView(joint.rgb));
 }
 

@@ -88,21 +88,30 @@ Result<Eigen::MatrixXf> ComputeFeatures(const SegmentedView& view, const Cloud& 
                                         const FeatureExtractor& extractor,
                                         StageTimings* timings = nullptr);
 
-/// The views of one scene as one segmented view: their points, normals and segments one after
-/// another (view 0's segments first), and their colours when every view has them. The sensor
-/// origin is view 0's: the views of a scene share the robot's pose and differ in the head's.
+/// One view of a scene: its sensor-frame cloud and its segmented view.
+struct SegmentedCloud {
+  Cloud cloud_sensor;
+  SegmentedView segmented;
+};
+
+/// A scene's views as one segmented view, with the colours AbiView takes.
 struct JointView {
-  SegmentedView view;
+  SegmentedView view;  ///< the fields AbiView reads; `segmentation` stays empty
   std::vector<uint32_t> rgb;
 };
-JointView JoinViews(const std::vector<const SegmentedView*>& views,
-                    const std::vector<const Cloud*>& clouds_sensor);
+
+/// Joins a scene's views: their points, normals and segments one after another (view 0's
+/// segments first), and their colours when every view has them (else none, for all). The
+/// sensor origin is view 0's, which orients the segments' PCA normals: the views of a scene
+/// share the robot's pose and differ by the head's, a few centimetres.
+JointView JoinViews(const std::vector<SegmentedCloud>& views);
 
 /// Features of every segment of a scene's views (one matrix per view): the scene-scoped plugins
 /// (features_context, when context_across_views) see every view at once, the others each view
-/// alone. One view gives what ComputeFeatures gives.
-Result<std::vector<Eigen::MatrixXf>> ComputeSceneFeatures(
-    const std::vector<const SegmentedView*>& views, const std::vector<const Cloud*>& clouds_sensor,
-    const FeatureExtractor& extractor, StageTimings* timings = nullptr);
+/// alone. One view, or an extractor without scene-scoped plugins, gives what ComputeFeatures
+/// gives per view. All views are held, and joined, at once.
+Result<std::vector<Eigen::MatrixXf>> ComputeSceneFeatures(const std::vector<SegmentedCloud>& views,
+                                                          const FeatureExtractor& extractor,
+                                                          StageTimings* timings = nullptr);
 
 }  // namespace affmap

@@ -70,5 +70,16 @@ TEST(PipelineRecordTest, AModelFileWithoutARecordDiffersInNothing) {
   EXPECT_TRUE(PipelineDifferences(older, running).empty());
 }
 
+TEST(PipelineRecordTest, ARecordWithoutTheViewsKeyWasTrainedWithEachViewAlone) {
+  ModelFile older = TrainedUnder(PipelineConfig{});
+  older.pipeline.erase("context_across_views");
+  EXPECT_EQ(
+      PipelineDifferences(older, PipelineConfig{}),
+      (std::vector<std::string>{"context_across_views: trained with false, this run uses true"}));
+  PipelineConfig alone;
+  alone.context_across_views = false;
+  EXPECT_TRUE(PipelineDifferences(older, alone).empty());
+}
+
 }  // namespace
 }  // namespace affmap

@@ -73,26 +73,35 @@ TEST(SceneFeaturesTest, AJointViewWhoseSegmentsAreNotTheViewsIsRefused) {
   EXPECT_EQ(refused.code(), ErrorCode::kInvalidArgument);
 }
 
-TEST(SceneFeaturesTest, JoinedViewsKeepEachViewsSegmentsInOrder) {
-  Cloud first_cloud, second_cloud;
-  first_cloud.points.resize(3, Eigen::Vector3f::Zero());
-  second_cloud.points.resize(2, Eigen::Vector3f::Zero());
-  first_cloud.rgb = {1, 2, 3};
-  SegmentedView first, second;
-  first.points_base = {{0, 0, 0}, {1, 0, 0}, {2, 0, 0}};
-  first.normals_base = first.points_base;
-  first.segment_offsets = {0, 1, 3};  // segments {2}, {0, 1}
-  first.segment_samples = {2, 0, 1};
-  first.centroids_base = {{2, 0, 0}, {0.5f, 0, 0}};
-  first.sensor_origin_base = {0, 0, 1.3f};
-  second.points_base = {{5, 0, 0}, {6, 0, 0}};
-  second.normals_base = second.points_base;
-  second.segment_offsets = {0, 2};  // segment {1, 0}
-  second.segment_samples = {1, 0};
-  second.centroids_base = {{5.5f, 0, 0}};
-  second.sensor_origin_base = {0, 0, 1.4f};
+/// A segmented view of hand-placed points, one segment per list of point indices.
+SegmentedCloud HandSegmented(const std::vector<Eigen::Vector3f>& points,
+                             const std::vector<std::vector<uint32_t>>& segments, float sensor_z) {
+  SegmentedCloud out;
+  out.cloud_sensor.points = points;
+  out.segmented.points_base = points;
+  out.segmented.normals_base.assign(points.size(), Eigen::Vector3f::UnitZ());
+  out.segmented.segment_offsets = {0};
+  for (const auto& segment : segments) {
+    Eigen::Vector3f sum = Eigen::Vector3f::Zero();
+    for (uint32_t i : segment) {
+      out.segmented.segment_samples.push_back(i);
+      sum += points[i];
+    }
+    out.segmented.segment_offsets.push_back(
+        static_cast<uint32_t>(out.segmented.segment_samples.size()));
+    out.segmented.centroids_base.push_back(sum / static_cast<float>(segment.size()));
+  }
+  out.segmented.sensor_origin_base = {0, 0, sensor_z};
+  out.segmented.robot_profile_json = "{}";
+  return out;
+}
 
-  const JointView joint = JoinViews({&first, &second}, {&first_cloud, &second_cloud});
+TEST(SceneFeaturesTest, JoinedViewsKeepEachViewsSegmentsInOrder) {
+  std::vector<SegmentedCloud> views;
+  views.push_back(HandSegmented({{0, 0, 0}, {1, 0, 0}, {2, 0, 0}}, {{2}, {0, 1}}, 1.3f));
+  views.push_back(HandSegmented({{5, 0, 0}, {6, 0, 0}}, {{1, 0}}, 1.4f));
+  views[0].cloud_sensor.rgb = {1, 2, 3};
+  const JointView joint = JoinViews(views);
   EXPECT_EQ(joint.view.points_base.size(), 5u);
   EXPECT_EQ(joint.view.segment_offsets, (std::vector<uint32_t>{0, 1, 3, 5}));
   EXPECT_EQ(joint.view.segment_samples, (std::vector<uint32_t>{2, 0, 1, 4, 3}));
@@ -100,9 +109,52 @@ TEST(SceneFeaturesTest, JoinedViewsKeepEachViewsSegmentsInOrder) {
   EXPECT_EQ(joint.view.centroids_base.size(), 3u);
   EXPECT_EQ(joint.view.sensor_origin_base.z(), 1.3f) << "the first view's sensor";
   EXPECT_TRUE(joint.rgb.empty()) << "the second view has no colour";
-  second_cloud.rgb = {4, 5};
-  EXPECT_EQ(JoinViews({&first, &second}, {&first_cloud, &second_cloud}).rgb,
-            (std::vector<uint32_t>{1, 2, 3, 4, 5}));
+  views[1].cloud_sensor.rgb = {4, 5};
+  EXPECT_EQ(JoinViews(views).rgb, (std::vector<uint32_t>{1, 2, 3, 4, 5}));
+}
+
+TEST(SceneFeaturesTest, EachViewGetsItsOwnRowsOfTheJointViewAnEmptyOneNone) {
+  // Three views, the middle one empty: a box top, nothing, a table top 0.08 m over the box and
+  // a lone post. The context columns of each view's rows are the joint view's rows in turn.
+  std::vector<Eigen::Vector3f> box = Square(1.0f, 1.4f, -0.2f, 0.2f, 0.60f);
+  std::vector<Eigen::Vector3f> far_side = Square(0.9f, 1.6f, -0.3f, 0.3f, 0.68f);
+  const std::vector<Eigen::Vector3f> post = Square(3.0f, 3.04f, 1.0f, 1.04f, 0.9f);
+  const auto first_post = static_cast<uint32_t>(far_side.size());
+  far_side.insert(far_side.end(), post.begin(), post.end());
+  const auto indices = [](uint32_t from, uint32_t to) {
+    std::vector<uint32_t> out;
+    for (uint32_t i = from; i < to; ++i) out.push_back(i);
+    return out;
+  };
+  std::vector<SegmentedCloud> views;
+  views.push_back(HandSegmented(box, {indices(0, static_cast<uint32_t>(box.size()))}, 1.3f));
+  views.push_back(HandSegmented({}, {}, 1.3f));
+  views.push_back(HandSegmented(
+      far_side,
+      {indices(0, first_post), indices(first_post, static_cast<uint32_t>(far_side.size()))}, 1.3f));
+  FeatureExtractor extractor;
+  ASSERT_TRUE(extractor.Add(features_paper_descriptor()).ok());
+  const std::string rules = R"({"grouping": "rules"})";
+  ASSERT_TRUE(extractor.Add(features_context_descriptor(), rules, FeatureScope::kScene).ok());
+  auto features = ComputeSceneFeatures(views, extractor);
+  ASSERT_TRUE(features.ok()) << features.status().ToString();
+  ASSERT_EQ(features->size(), 3u);
+  EXPECT_EQ((*features)[0].rows(), 1);
+  EXPECT_EQ((*features)[1].rows(), 0);
+  EXPECT_EQ((*features)[2].rows(), 2);
+
+  const JointView joint = JoinViews(views);
+  auto whole = extractor.Compute(joint.view.AbiView(joint.rgb));
+  ASSERT_TRUE(whole.ok()) << whole.status().ToString();
+  const Eigen::Index first_context = Column(extractor, "role_floor");
+  const Eigen::Index width = whole->cols() - first_context;
+  EXPECT_EQ((*features)[0].rightCols(width), whole->topRows(1).rightCols(width));
+  EXPECT_EQ((*features)[2].rightCols(width), whole->bottomRows(2).rightCols(width));
+  EXPECT_GT((*features)[0](0, Column(extractor, "lift_log_hits")), 0.f);
+  // The paper's columns of the last view are its own, computed alone.
+  auto alone = extractor.Compute(views[2].segmented.AbiView(views[2].cloud_sensor.rgb));
+  ASSERT_TRUE(alone.ok());
+  EXPECT_EQ((*features)[2].leftCols(first_context), alone->leftCols(first_context));
 }
 
 }  // namespace
