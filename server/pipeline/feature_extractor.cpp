@@ -150,10 +150,11 @@ Result<std::vector<Eigen::MatrixXf>> FeatureExtractor::Run(
     task.block.assign(task.view->num_segments * plugin.feature_names().size(), 0.f);
     task.status = plugin.Compute(*task.view, task.block.data());
   });
+  // NaN until a task writes it: a cell no task covers cannot pass for a feature value.
   std::vector<Eigen::MatrixXf> features;
   for (size_t rows : view_rows) {
-    features.emplace_back(static_cast<Eigen::Index>(rows),
-                          static_cast<Eigen::Index>(names_.size()));
+    features.push_back(Eigen::MatrixXf::Constant(static_cast<Eigen::Index>(rows),
+                                                 static_cast<Eigen::Index>(names_.size()), NAN));
   }
   for (const Task& task : tasks) {
     if (!task.status.ok()) {

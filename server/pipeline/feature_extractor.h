@@ -1,6 +1,6 @@
 // The feature plugins of a pipeline; their columns concatenated in the order they were added.
 // The work, one task per plugin and view (or per scene-scoped plugin and scene), runs on up to
-// `threads` threads, the slowest first.
+// set_threads threads, the slowest first.
 #pragma once
 
 #include <Eigen/Core>

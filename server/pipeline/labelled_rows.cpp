@@ -47,13 +47,8 @@ void AddViewRows(const Scene& scene, int scene_index, int view_index, const Segm
 /// Every view of a scene segmented, then featurised together (ComputeSceneFeatures).
 Status AddScene(const Scene& scene, int scene_index, const FeatureExtractor& extractor,
                 const PipelineConfig& config, RowBuffer& buffer) {
-  auto views = ReadSegmentedViews(scene, config);
+  auto views = ReadSegmentedViews(scene, config, LabelField::kRequired);
   if (!views.ok()) return views.status();
-  for (size_t v = 0; v < views->size(); ++v) {
-    if (!(*views)[v].cloud_sensor.has_label()) {
-      return Status(ErrorCode::kInvalidArgument, scene.views[v].file + " has no label field");
-    }
-  }
   auto features = ComputeSceneFeatures(*views, extractor);
   if (!features.ok()) return features.status();
   for (size_t v = 0; v < views->size(); ++v) {

@@ -74,9 +74,9 @@ Result<ScenePrediction> PredictScene(const Scene& scene, const FeatureExtractor&
                                      const AffordanceModel& model,
                                      const ScenePredictionOptions& options) {
   std::vector<StageTimings> timings;
-  auto views = ReadSegmentedViews(scene, options.pipeline, &timings);
+  auto views = ReadSegmentedViews(scene, options.pipeline, LabelField::kOptional, &timings);
   if (!views.ok()) return views.status();
-  // The scene's views are featurised together: the time goes to the first view's record.
+  // The scene's feature time, its views together or one by one, goes to the first view's record.
   auto features =
       ComputeSceneFeatures(*views, extractor, timings.empty() ? nullptr : &timings.front());
   if (!features.ok()) return features.status();

@@ -29,8 +29,8 @@ struct ViewPrediction {
   uint32_t width = 0, height = 0;
   std::vector<int32_t> point_segment;
   std::vector<SegmentPrediction> segments;
-  /// Milliseconds per stage. In a scene whose views are featurised together (PredictScene), the
-  /// first view's "features" is the whole scene's and the other views have none.
+  /// Milliseconds per stage. From PredictScene, the first view's "features" is the whole scene's
+  /// (its views featurised together or one by one) and the other views have none.
   StageTimings timings_ms;
 };
 

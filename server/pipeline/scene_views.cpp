@@ -5,10 +5,14 @@
 namespace affmap {
 
 Result<SegmentedCloud> ReadSegmentedView(const Scene& scene, const SceneView& view,
-                                         const PipelineConfig& config, StageTimings* timings) {
+                                         const PipelineConfig& config, LabelField labels,
+                                         StageTimings* timings) {
   auto cloud = ReadCloudFile(scene.folder / view.file);
   if (!cloud.ok()) {
     return Status(cloud.status().code(), view.file + ": " + cloud.status().message());
+  }
+  if (labels == LabelField::kRequired && !cloud->has_label()) {
+    return Status(ErrorCode::kInvalidArgument, view.file + " has no label field");
   }
   auto segmented = SegmentView(*cloud, view.T_base_sensor, scene.profile, config, timings);
   if (!segmented.ok()) {
@@ -19,11 +23,12 @@ Result<SegmentedCloud> ReadSegmentedView(const Scene& scene, const SceneView& vi
 
 Result<std::vector<SegmentedCloud>> ReadSegmentedViews(const Scene& scene,
                                                        const PipelineConfig& config,
+                                                       LabelField labels,
                                                        std::vector<StageTimings>* timings) {
   if (timings != nullptr) timings->assign(scene.views.size(), {});
   std::vector<SegmentedCloud> views;
   for (size_t v = 0; v < scene.views.size(); ++v) {
-    auto segmented = ReadSegmentedView(scene, scene.views[v], config,
+    auto segmented = ReadSegmentedView(scene, scene.views[v], config, labels,
                                        timings != nullptr ? &(*timings)[v] : nullptr);
     if (!segmented.ok()) return segmented.status();
     views.push_back(std::move(segmented).value());

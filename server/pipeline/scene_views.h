@@ -7,14 +7,19 @@
 
 namespace affmap {
 
-/// Reads one view's cloud file of a scene folder and segments it; errors name the file.
+/// Whether a view's cloud must carry the label field (training and evaluation rows).
+enum class LabelField { kOptional, kRequired };
+
+/// Reads one view's cloud file of a scene folder and segments it; errors name the file. A
+/// missing label field that `labels` requires is refused before the segmentation.
 Result<SegmentedCloud> ReadSegmentedView(const Scene& scene, const SceneView& view,
-                                         const PipelineConfig& config,
+                                         const PipelineConfig& config, LabelField labels,
                                          StageTimings* timings = nullptr);
 
 /// Every view of a scene folder read and segmented, in order; `timings`, when given, gets one
 /// record per view.
 Result<std::vector<SegmentedCloud>> ReadSegmentedViews(
-    const Scene& scene, const PipelineConfig& config, std::vector<StageTimings>* timings = nullptr);
+    const Scene& scene, const PipelineConfig& config, LabelField labels,
+    std::vector<StageTimings>* timings = nullptr);
 
 }  // namespace affmap

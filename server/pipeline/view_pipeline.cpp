@@ -187,8 +187,13 @@ Result<std::vector<Eigen::MatrixXf>> ComputeSceneFeatures(const std::vector<Segm
                                                           StageTimings* timings) {
   if (views.size() == 1 || !extractor.has_scene_plugins()) {
     std::vector<Eigen::MatrixXf> out;
-    for (const SegmentedCloud& view : views) {
+    for (size_t v = 0; v < views.size(); ++v) {
+      const SegmentedCloud& view = views[v];
       auto features = ComputeFeatures(view.segmented, view.cloud_sensor, extractor, timings);
+      if (!features.ok() && views.size() > 1) {
+        return Status(features.status().code(),
+                      "view " + std::to_string(v) + ": " + features.status().message());
+      }
       if (!features.ok()) return features.status();
       out.push_back(std::move(features).value());
     }

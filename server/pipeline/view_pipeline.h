@@ -109,7 +109,8 @@ JointView JoinViews(const std::vector<SegmentedCloud>& views);
 /// Features of every segment of a scene's views (one matrix per view): the scene-scoped plugins
 /// (features_context, when context_across_views) see every view at once, the others each view
 /// alone. One view, or an extractor without scene-scoped plugins, gives what ComputeFeatures
-/// gives per view. All views are held, and joined, at once.
+/// gives per view. All views are held at once, and joined when a plugin is scene-scoped. `timings`
+/// gets the whole scene's feature time.
 Result<std::vector<Eigen::MatrixXf>> ComputeSceneFeatures(const std::vector<SegmentedCloud>& views,
                                                           const FeatureExtractor& extractor,
                                                           StageTimings* timings = nullptr);

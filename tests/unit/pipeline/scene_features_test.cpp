@@ -150,11 +150,25 @@ TEST(SceneFeaturesTest, EachViewGetsItsOwnRowsOfTheJointViewAnEmptyOneNone) {
   const Eigen::Index width = whole->cols() - first_context;
   EXPECT_EQ((*features)[0].rightCols(width), whole->topRows(1).rightCols(width));
   EXPECT_EQ((*features)[2].rightCols(width), whole->bottomRows(2).rightCols(width));
-  EXPECT_GT((*features)[0](0, Column(extractor, "lift_log_hits")), 0.f);
-  // The paper's columns of the last view are its own, computed alone.
-  auto alone = extractor.Compute(views[2].segmented.AbiView(views[2].cloud_sensor.rgb));
-  ASSERT_TRUE(alone.ok());
-  EXPECT_EQ((*features)[2].leftCols(first_context), alone->leftCols(first_context));
+  for (const Eigen::MatrixXf& rows : *features) EXPECT_TRUE(rows.allFinite()) << "a cell unwritten";
+  // Known answers that do not go through JoinViews: the table top is over the box, nothing is
+  // over the post; the paper's columns of the first and last views are their own, alone.
+  const Eigen::Index lift_hits = Column(extractor, "lift_log_hits");
+  EXPECT_GT((*features)[0](0, lift_hits), 0.f);
+  EXPECT_EQ((*features)[2](1, lift_hits), 0.f);
+  for (size_t v : {size_t{0}, size_t{2}}) {
+    auto alone = extractor.Compute(views[v].segmented.AbiView(views[v].cloud_sensor.rgb));
+    ASSERT_TRUE(alone.ok());
+    EXPECT_EQ((*features)[v].leftCols(first_context), alone->leftCols(first_context)) << v;
+  }
+  // Without a scene-scoped plugin every view is featurised alone.
+  FeatureExtractor paper_only;
+  ASSERT_TRUE(paper_only.Add(features_paper_descriptor()).ok());
+  auto per_view = ComputeSceneFeatures(views, paper_only);
+  ASSERT_TRUE(per_view.ok());
+  auto last_alone = paper_only.Compute(views[2].segmented.AbiView(views[2].cloud_sensor.rgb));
+  ASSERT_TRUE(last_alone.ok());
+  EXPECT_EQ((*per_view)[2], *last_alone);
 }
 
 }  // namespace
