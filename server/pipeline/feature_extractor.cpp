@@ -103,10 +103,12 @@ Result<Eigen::MatrixXf> FeatureExtractor::Compute(const affmap_segmented_view& v
 }
 
 Result<std::vector<Eigen::MatrixXf>> FeatureExtractor::ComputeScene(
-    const std::vector<affmap_segmented_view>& views, const affmap_segmented_view& joint) const {
+    const std::vector<affmap_segmented_view>& views, const affmap_segmented_view* joint) const {
   std::vector<size_t> view_rows;
   for (const auto& view : views) view_rows.push_back(view.num_segments);
-  if (std::accumulate(view_rows.begin(), view_rows.end(), size_t{0}) != joint.num_segments) {
+  const size_t total = std::accumulate(view_rows.begin(), view_rows.end(), size_t{0});
+  if ((joint == nullptr && has_scene_plugins()) ||
+      (joint != nullptr && joint->num_segments != total)) {
     return Status(ErrorCode::kInvalidArgument,
                   "the joint view's segments are not those of the scene's views");
   }
@@ -114,7 +116,7 @@ Result<std::vector<Eigen::MatrixXf>> FeatureExtractor::ComputeScene(
   std::vector<Task> tasks;
   for (size_t p = 0; p < plugins_.size(); ++p) {
     if (scopes_[p] == FeatureScope::kScene) {
-      tasks.push_back({p, &joint, 0, views.size(), {}, Status::Ok()});
+      tasks.push_back({p, joint, 0, views.size(), {}, Status::Ok()});
     }
   }
   for (size_t p = 0; p < plugins_.size(); ++p) {

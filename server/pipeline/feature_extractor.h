@@ -60,9 +60,10 @@ class FeatureExtractor {
   Result<Eigen::MatrixXf> Compute(const affmap_segmented_view& view) const;
   /// The features of every segment of several views of one scene, one matrix per view. kView
   /// plugins see each view alone; kScene plugins see `joint`, the views in one, whose segments
-  /// are those of views[0], then those of views[1], and so on.
+  /// are those of views[0], then those of views[1], and so on (nullptr is enough when no plugin
+  /// is scene-scoped).
   Result<std::vector<Eigen::MatrixXf>> ComputeScene(const std::vector<affmap_segmented_view>& views,
-                                                    const affmap_segmented_view& joint) const;
+                                                    const affmap_segmented_view* joint) const;
   /// True when a plugin was added with FeatureScope::kScene.
   bool has_scene_plugins() const;
   /// How many tasks may compute at once (1 runs them one after another on the caller's thread).

@@ -3,9 +3,9 @@
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 
-#include "cloud_io/cloud_decode.h"
 #include "features_context/object_hypotheses.h"
 #include "features_context/segment_pairs.h"
+#include "pipeline/scene_views.h"
 #include "pipeline/segmentation_quality.h"
 
 namespace affmap {
@@ -15,19 +15,13 @@ namespace {
 Status AddViewRows(const Scene& scene, const SceneView& view, const PipelineConfig& config,
                    const plugins::HypothesisConfig& grouping, std::vector<Eigen::MatrixXf>& blocks,
                    std::vector<uint8_t>& same_object) {
-  auto cloud = ReadCloudFile(scene.folder / view.file);
-  if (!cloud.ok()) {
-    return Status(cloud.status().code(), view.file + ": " + cloud.status().message());
-  }
-  if (!cloud->has_label()) {
-    return Status(ErrorCode::kInvalidArgument, view.file + " has no label field");
-  }
-  auto segmented = SegmentView(*cloud, view.T_base_sensor, scene.profile, config);
-  if (!segmented.ok()) return segmented.status();
-  const Segmentation& segmentation = segmented->segmentation;
+  auto read = ReadSegmentedView(scene, view, config, LabelField::kRequired);
+  if (!read.ok()) return read.status();
+  const Cloud& cloud = read->cloud_sensor;
+  const Segmentation& segmentation = read->segmented.segmentation;
   const std::vector<uint32_t> majority = MajorityObjects(CountSegmentObjectPoints(
-      segmentation.point_segment, cloud->label, static_cast<size_t>(segmentation.num_segments())));
-  const affmap_segmented_view abi = segmented->AbiView(cloud->rgb);
+      segmentation.point_segment, cloud.label, static_cast<size_t>(segmentation.num_segments())));
+  const affmap_segmented_view abi = read->segmented.AbiView(cloud.rgb);
   try {
     const auto stats = plugins::ComputeSegmentStats(abi);
     plugins::GroupingPairRows rows = plugins::BuildGroupingPairRows(

@@ -185,27 +185,20 @@ JointView JoinViews(const std::vector<SegmentedCloud>& views) {
 Result<std::vector<Eigen::MatrixXf>> ComputeSceneFeatures(const std::vector<SegmentedCloud>& views,
                                                           const FeatureExtractor& extractor,
                                                           StageTimings* timings) {
-  if (views.size() == 1 || !extractor.has_scene_plugins()) {
-    std::vector<Eigen::MatrixXf> out;
-    for (size_t v = 0; v < views.size(); ++v) {
-      const SegmentedCloud& view = views[v];
-      auto features = ComputeFeatures(view.segmented, view.cloud_sensor, extractor, timings);
-      if (!features.ok() && views.size() > 1) {
-        return Status(features.status().code(),
-                      "view " + std::to_string(v) + ": " + features.status().message());
-      }
-      if (!features.ok()) return features.status();
-      out.push_back(std::move(features).value());
-    }
-    return out;
+  if (views.size() == 1) {
+    auto features = ComputeFeatures(views[0].segmented, views[0].cloud_sensor, extractor, timings);
+    if (!features.ok()) return features.status();
+    return std::vector<Eigen::MatrixXf>{std::move(features).value()};
   }
   StageTimer timer(timings, "features");
   std::vector<affmap_segmented_view> abi_views;
   for (const SegmentedCloud& view : views) {
     abi_views.push_back(view.segmented.AbiView(view.cloud_sensor.rgb));
   }
+  if (!extractor.has_scene_plugins()) return extractor.ComputeScene(abi_views, nullptr);
   const JointView joint = JoinViews(views);
-  return extractor.ComputeScene(abi_views, joint.view.AbiView(joint.rgb));
+  const affmap_segmented_view joint_abi = joint.view.AbiView(joint.rgb);
+  return extractor.ComputeScene(abi_views, &joint_abi);
 }
 
 }  // namespace affmap

@@ -48,7 +48,8 @@ TEST(SceneFeaturesTest, ATableTopOnlyTheOtherViewSeesBlocksTheBoxsLift) {
   const std::string rules = R"({"grouping": "rules"})";
   ASSERT_TRUE(extractor.Add(features_context_descriptor(), rules, FeatureScope::kScene).ok());
   auto alone = extractor.Compute(first.Abi());
-  auto together = extractor.ComputeScene({first.Abi(), second.Abi()}, joint.Abi());
+  const affmap_segmented_view joint_abi = joint.Abi();
+  auto together = extractor.ComputeScene({first.Abi(), second.Abi()}, &joint_abi);
   ASSERT_TRUE(alone.ok()) << alone.status().ToString();
   ASSERT_TRUE(together.ok()) << together.status().ToString();
   ASSERT_EQ(together->size(), 2u);
@@ -69,7 +70,8 @@ TEST(SceneFeaturesTest, AJointViewWhoseSegmentsAreNotTheViewsIsRefused) {
   view.AddSegment(Square(1.0f, 1.2f, 0.0f, 0.2f, 0.5f));
   FeatureExtractor extractor;
   ASSERT_TRUE(extractor.Add(features_paper_descriptor()).ok());
-  const Status refused = extractor.ComputeScene({view.Abi(), view.Abi()}, view.Abi()).status();
+  const affmap_segmented_view single = view.Abi();
+  const Status refused = extractor.ComputeScene({view.Abi(), view.Abi()}, &single).status();
   EXPECT_EQ(refused.code(), ErrorCode::kInvalidArgument);
 }
 
