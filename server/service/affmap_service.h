@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <functional>
 #include <memory>
+#include <mutex>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
@@ -14,6 +15,7 @@
 
 #include "grouping/kmeans_tree.h"
 #include "service/map_state.h"
+#include "service/model_swap_gate.h"
 #include "service/pipeline_runtime.h"
 #include "service/service_config.h"
 #include "service/worker_pool.h"
@@ -181,6 +183,11 @@ class AffmapService {
   Status StoreObjects(MapState& state, std::vector<store::ObjectRecord> records, bool rewrite_all);
   /// The objects' probabilities again after their segments were re-scored.
   Status RescoreObjects(MapState& state);
+  /// The model's scores of the stored segments whose id is above after_id (those of another
+  /// feature layout left out) and their scans; last_read_id gets the highest id read (after_id
+  /// when none).
+  Result<store::Rescore> ScoreStoredSegments(const AffordanceModel& model, int64_t after_id,
+                                             int64_t* last_read_id) const;
   void RunTraining(int64_t job_id, TrainRequest request);
   void UpdateJob(store::JobRecord& job, const std::string& state, double progress,
                  const std::string& message);
@@ -194,6 +201,8 @@ class AffmapService {
   std::unique_ptr<WorkerPool> jobs_;
   std::atomic<bool> draining_{false};
   mutable std::mutex stage_mutex_;
+  std::mutex activation_mutex_;  ///< one ActivateModel at a time
+  ModelSwapGate swap_gate_;      ///< uploads against the active model's swap
   std::map<std::string, std::pair<double, int64_t>> stage_totals_;
 };
 

@@ -110,6 +110,8 @@ Result<UploadResult> AffmapService::Ingest(const UploadRequest& request,
   if (!decoded.ok()) return Status(decoded.status().code(), "cloud: " + decoded.status().message());
   timings["decode"] = MillisecondsSince(start);
 
+  // From taking the model to storing and merging its scores, no swap of the active model.
+  const ModelSwapGate::UploadPass pass(swap_gate_);
   const std::shared_ptr<const ActiveModel> active = runtime_->Active();
   SegmentedView segmented;
   Eigen::MatrixXf features;

@@ -232,7 +232,35 @@ void AffmapService::RunTraining(int64_t job_id, TrainRequest request) {
   UpdateJob(job, "succeeded", 1.0, "trained on " + std::to_string(rows.truth.size()) + " segments");
 }
 
+Result<store::Rescore> AffmapService::ScoreStoredSegments(const AffordanceModel& model,
+                                                          int64_t after_id,
+                                                          int64_t* last_read_id) const {
+  auto stored = store_->SegmentFeatures(after_id);
+  if (!stored.ok()) return stored.status();
+  *last_read_id = stored->empty() ? after_id : stored->back().id;
+  const size_t cols = FeatureNames().size();
+  std::vector<std::vector<float>> feature_rows;
+  store::Rescore rescore;
+  std::set<int64_t> scans;
+  for (auto& s : *stored) {
+    if (s.features.size() != cols) continue;  // stored under another feature layout
+    feature_rows.push_back(std::move(s.features));
+    rescore.scores.push_back({s.id, {}, 0});
+    scans.insert(s.scan_id);
+  }
+  rescore.scan_ids.assign(scans.begin(), scans.end());
+  if (rescore.scores.empty()) return rescore;
+  auto probabilities = model.Predict(ToMatrix(feature_rows, cols));
+  if (!probabilities.ok()) return probabilities.status();
+  for (size_t i = 0; i < rescore.scores.size(); ++i) {
+    rescore.scores[i].probabilities = (*probabilities)[i];
+    rescore.scores[i].entropy = LabelEntropy((*probabilities)[i], config_.entropy_form);
+  }
+  return rescore;
+}
+
 Result<size_t> AffmapService::ActivateModel(int64_t id) {
+  std::lock_guard activation(activation_mutex_);  // one activation at a time
   auto record = store_->GetModel(id);
   if (!record.ok()) return record.status();
   auto file = ParseModelFile(record->model_json);
@@ -244,33 +272,26 @@ Result<size_t> AffmapService::ActivateModel(int64_t id) {
         "model " + std::to_string(id) + " does not fit this pipeline: " + model.status().message());
   }
   LogPipelineDifferences("model " + std::to_string(id), *file);
-  auto all = store_->AllSegmentFeatures();
-  if (!all.ok()) return all.status();
-  const size_t cols = FeatureNames().size();
-  std::vector<store::SegmentScore> scores;
-  std::vector<std::vector<float>> feature_rows;
-  std::vector<int64_t> ids;
-  for (auto& s : *all) {
-    if (s.features.size() != cols) continue;
-    feature_rows.push_back(std::move(s.features));
-    ids.push_back(s.id);
-  }
-  if (!ids.empty()) {
-    auto probabilities = model->Predict(ToMatrix(feature_rows, cols));
-    if (!probabilities.ok()) return probabilities.status();
-    for (size_t i = 0; i < ids.size(); ++i) {
-      scores.push_back(
-          {ids[i], (*probabilities)[i], LabelEntropy((*probabilities)[i], config_.entropy_form)});
-    }
-  }
-  if (Status updated = store_->UpdateScores(scores); !updated.ok()) return updated;
+  // Most segments are scored while uploads go on; those stored meanwhile once the gate holds
+  // uploads back, so that none keeps the old model's scores.
+  int64_t last_read_id = 0;
+  auto rescore = ScoreStoredSegments(*model, 0, &last_read_id);
+  if (!rescore.ok()) return rescore.status();
+  ModelSwapGate::Swap swap(swap_gate_);
+  auto late = ScoreStoredSegments(*model, last_read_id, &last_read_id);
+  if (!late.ok()) return late.status();
+  rescore->model_id = id;
+  rescore->scores.insert(rescore->scores.end(), late->scores.begin(), late->scores.end());
+  rescore->scan_ids.insert(rescore->scan_ids.end(), late->scan_ids.begin(), late->scan_ids.end());
+  auto written = store_->WriteRescore(*rescore);
+  if (!written.ok()) return written.status();
   if (Status set = store_->SetActiveModel(id); !set.ok()) return set;
   for (const auto& state : maps_.All()) {
-    state->reads.SetScores(scores);
+    state->reads.SetScores(rescore->scores);
     if (Status objects = RescoreObjects(*state); !objects.ok()) return objects;
   }
   runtime_->Activate(id, std::move(model).value());
-  return scores.size();
+  return *written;
 }
 
 }  // namespace affmap

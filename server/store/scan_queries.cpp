@@ -164,6 +164,13 @@ Result<std::vector<int64_t>> ReadScanIds(Connection& connection, const std::stri
   }
 }
 
+Status WriteScanModel(Connection& connection, int64_t scan_id, int64_t model_id) {
+  Result<Statement> stmt = connection.Prepare("UPDATE scans SET model_id = ? WHERE id = ?");
+  if (!stmt.ok()) return stmt.status();
+  stmt->Bind(1, model_id).Bind(2, scan_id);
+  return stmt->Run();
+}
+
 Status RemoveScan(Connection& connection, const std::string& map, int64_t id) {
   Result<Statement> stmt = connection.Prepare(
       "DELETE FROM scans WHERE id = ? AND map_id = (SELECT id FROM maps WHERE name = ?)");

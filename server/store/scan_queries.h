@@ -20,6 +20,9 @@ Result<std::vector<ScanRecord>> ReadScans(Connection& connection, const std::str
                                           int offset, int64_t* total);
 /// Every scan id of a map, ascending.
 Result<std::vector<int64_t>> ReadScanIds(Connection& connection, const std::string& map);
+/// Records model_id as the model whose scores the scan's segments carry; a scan deleted meanwhile
+/// is skipped.
+Status WriteScanModel(Connection& connection, int64_t scan_id, int64_t model_id);
 /// Deletes one scan of a map; its segments and labels go with it (foreign keys cascade).
 Status RemoveScan(Connection& connection, const std::string& map, int64_t id);
 

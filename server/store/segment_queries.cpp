@@ -179,7 +179,7 @@ Result<SegmentRecord> ReadSegment(Connection& connection, const std::string& map
   return std::move(found->front());
 }
 
-Status WriteScore(Connection& connection, const SegmentScore& score) {
+Result<bool> WriteScore(Connection& connection, const SegmentScore& score) {
   Result<Statement> stmt = connection.Prepare(
       "UPDATE segments SET p_pushable_forward = ?, p_pushable_backward = ?, p_pushable_left = ?, "
       "p_pushable_right = ?, p_liftable = ?, p_graspable = ?, entropy = ? WHERE id = ?");
@@ -188,18 +188,15 @@ Status WriteScore(Connection& connection, const SegmentScore& score) {
   stmt->Bind(7, score.entropy).Bind(8, score.segment_id);
   Status status = stmt->Run();
   if (!status.ok()) return status;
-  if (connection.Changes() == 0) {
-    return Status(ErrorCode::kNotFound,
-                  "segment " + std::to_string(score.segment_id) + " not found");
-  }
-  return Status::Ok();
+  return connection.Changes() > 0;
 }
 
-Result<std::vector<SegmentRecord>> ReadAllFeatures(Connection& connection) {
+Result<std::vector<SegmentRecord>> ReadFeaturesAfter(Connection& connection, int64_t after_id) {
   Result<Statement> stmt = connection.Prepare(
       "SELECT s.id, s.scan_id, m.name, s.features FROM segments s JOIN maps m ON m.id = s.map_id "
-      "ORDER BY s.id");
+      "WHERE s.id > ? ORDER BY s.id");
   if (!stmt.ok()) return stmt.status();
+  stmt->Bind(1, after_id);
   std::vector<SegmentRecord> segments;
   while (true) {
     Result<bool> row = stmt->Next();

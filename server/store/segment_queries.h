@@ -23,10 +23,10 @@ Status WriteLabels(Connection& connection, int64_t segment_id, const LabelRecord
 Result<std::vector<SegmentRecord>> ReadSegments(Connection& connection, int64_t map_id);
 /// One segment of a map with everything.
 Result<SegmentRecord> ReadSegment(Connection& connection, const std::string& map, int64_t id);
-/// Sets the probabilities and entropy of one segment; kNotFound when it does not exist.
-Status WriteScore(Connection& connection, const SegmentScore& score);
-/// Id, scan, map and features of every segment, id ascending.
-Result<std::vector<SegmentRecord>> ReadAllFeatures(Connection& connection);
+/// Sets the probabilities and entropy of one segment; false when it does not exist.
+Result<bool> WriteScore(Connection& connection, const SegmentScore& score);
+/// Id, scan, map and features of every segment whose id is above after_id, id ascending.
+Result<std::vector<SegmentRecord>> ReadFeaturesAfter(Connection& connection, int64_t after_id);
 /// Labelled segments with features, of one map (or every map when map_id is empty).
 Result<std::vector<SegmentRecord>> ReadLabelled(Connection& connection,
                                                 std::optional<int64_t> map_id);

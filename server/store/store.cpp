@@ -137,18 +137,28 @@ Result<SegmentRecord> Store::GetSegment(const std::string& map, int64_t id) cons
   return impl_->Read([&](Connection& c) { return internal::ReadSegment(c, map, id); });
 }
 
-Status Store::UpdateScores(const std::vector<SegmentScore>& scores) {
-  return impl_->Write([&](Connection& c) {
-    for (const SegmentScore& score : scores) {
-      Status status = internal::WriteScore(c, score);
-      if (!status.ok()) return status;
+Result<size_t> Store::WriteRescore(const Rescore& rescore) {
+  size_t written = 0;
+  Status status = impl_->Write([&](Connection& c) {
+    written = 0;
+    for (const SegmentScore& score : rescore.scores) {
+      Result<bool> found = internal::WriteScore(c, score);
+      if (!found.ok()) return found.status();
+      written += found.value();
+    }
+    for (int64_t scan_id : rescore.scan_ids) {
+      if (Status set = internal::WriteScanModel(c, scan_id, rescore.model_id); !set.ok()) {
+        return set;
+      }
     }
     return Status::Ok();
   });
+  if (!status.ok()) return status;
+  return written;
 }
 
-Result<std::vector<SegmentRecord>> Store::AllSegmentFeatures() const {
-  return impl_->Read([&](Connection& c) { return internal::ReadAllFeatures(c); });
+Result<std::vector<SegmentRecord>> Store::SegmentFeatures(int64_t after_id) const {
+  return impl_->Read([&](Connection& c) { return internal::ReadFeaturesAfter(c, after_id); });
 }
 
 Status Store::PutLabels(const std::string& map, const std::vector<int64_t>& segment_ids,

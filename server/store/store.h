@@ -126,6 +126,13 @@ struct SegmentScore {
   double entropy = 0;
 };
 
+/// One model's scores for stored segments, and the scans those segments belong to.
+struct Rescore {
+  int64_t model_id = 0;
+  std::vector<SegmentScore> scores;
+  std::vector<int64_t> scan_ids;
+};
+
 /// The store. Every method returns kNotFound for a missing map/scan/segment/model/job,
 /// kIo for SQLite failures, kNoSpace when the disk is full (SQLITE_FULL, or an I/O error with
 /// ENOSPC), kUnavailable when the database stays locked past busy_timeout_ms, and kInvalidValue
@@ -168,10 +175,13 @@ class Store {
   Result<std::vector<SegmentRecord>> ListSegments(const std::string& map) const;
   /// One segment with its point indices and features.
   Result<SegmentRecord> GetSegment(const std::string& map, int64_t id) const;
-  /// Replaces the probabilities and entropy of many segments in one transaction.
-  Status UpdateScores(const std::vector<SegmentScore>& scores);
-  /// Every segment of every map with id, map and features only: for re-scoring.
-  Result<std::vector<SegmentRecord>> AllSegmentFeatures() const;
+  /// Replaces the probabilities and entropy of the segments and records the model as the one
+  /// whose scores the scans carry (their model_id), in one transaction. Segments and scans
+  /// deleted since they were read are skipped. Returns how many segments were written.
+  Result<size_t> WriteRescore(const Rescore& rescore);
+  /// Every segment of every map whose id is above after_id, with id, scan, map and features
+  /// only, id ascending: for re-scoring (ids only grow, so after_id picks the newer ones).
+  Result<std::vector<SegmentRecord>> SegmentFeatures(int64_t after_id = 0) const;
 
   // Labels.
   /// Sets the labels of segments (all in one map) in one transaction.

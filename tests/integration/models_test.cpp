@@ -2,7 +2,9 @@
 // re-scored), then going back to the embedded model.
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <chrono>
+#include <map>
 #include <thread>
 
 #include "http_util.h"
@@ -183,6 +185,69 @@ TEST_F(ModelsTest, TrainActivateRescore) {
       EXPECT_NEAR(restored["segments"][i]["probabilities"][label].get<double>(), p.get<double>(),
                   1e-9);
     }
+  }
+}
+
+/// The probabilities of a map's segments, scan by scan, each scan's in segment order.
+std::map<int64_t, std::vector<json>> ProbabilitiesByScan(const json& segments) {
+  std::map<int64_t, std::vector<json>> by_scan;
+  for (const auto& s : segments["segments"]) by_scan[s["scan"]].push_back(s["probabilities"]);
+  return by_scan;
+}
+
+// Uploads that run while the active model changes back and forth end with the scores of the
+// model active at the end: none keeps those of a model it took just before a swap.
+TEST_F(ModelsTest, UploadsDuringActivationsEndWithTheActiveModelsScores) {
+  const json reference = UploadBoxScene("swap-reference");
+  ASSERT_FALSE(reference["segments"].empty());
+  const std::vector<json> expected = ProbabilitiesByScan(reference).begin()->second;
+  const int64_t first = BodyJson(client_->Get("/v1/models"))["active"];
+  auto post = PostModel(R"({"name": "swap", "synthetic_seeds": "4", "folds": 2})");
+  ASSERT_TRUE(IsJson(post, 202, "job_accepted.schema.json"));
+  const json done = WaitForJob(BodyJson(post)["job"]["id"]);
+  ASSERT_EQ(done["state"], "succeeded") << done.dump();
+  const int64_t other = done["result"]["model_id"];
+
+  constexpr int kUploads = 16;
+  std::atomic<int> uploaded{0};
+  std::thread uploader([&] {
+    auto client = server_.get()->Client();
+    const BoxScene scene;
+    for (int i = 0; i < kUploads; ++i) {
+      auto up = UploadScan(*client, "swap", BoxScenePcd(scene, PcdEncoding::kBinary),
+                           BoxSceneMeta(scene, "swap"));
+      EXPECT_TRUE(IsJson(up, 201, "scan_created.schema.json"));
+      ++uploaded;
+    }
+  });
+  while (uploaded == 0) std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  int swaps = 0;
+  while (uploaded < kUploads || swaps % 2 == 1) {
+    const int64_t next = swaps % 2 == 0 ? other : first;
+    auto res = client_->Post(("/v1/models/" + std::to_string(next) + "/activate").c_str(), "",
+                             "application/json");
+    ASSERT_TRUE(IsJson(res, 200, "model_activated.schema.json"));
+    ++swaps;
+  }
+  uploader.join();
+  EXPECT_GE(swaps, 2);
+  EXPECT_EQ(BodyJson(client_->Get("/v1/models"))["active"], first);
+
+  const auto by_scan =
+      ProbabilitiesByScan(BodyJson(client_->Get("/v1/maps/swap/segments?limit=1000")));
+  ASSERT_EQ(by_scan.size(), static_cast<size_t>(kUploads));
+  for (const auto& [scan, probabilities] : by_scan) {
+    ASSERT_EQ(probabilities.size(), expected.size()) << "scan " << scan;
+    for (size_t i = 0; i < expected.size(); ++i) {
+      for (const auto& [label, p] : expected[i].items()) {
+        EXPECT_NEAR(probabilities[i][label].get<double>(), p.get<double>(), 1e-9)
+            << "scan " << scan << " segment " << i << " " << label << " after " << swaps
+            << " swaps";
+      }
+    }
+    const json detail =
+        BodyJson(client_->Get(("/v1/maps/swap/scans/" + std::to_string(scan)).c_str()));
+    EXPECT_EQ(detail["model_id"], first) << detail.dump();
   }
 }
 

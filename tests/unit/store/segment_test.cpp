@@ -51,34 +51,47 @@ TEST_F(StoreTest, GetSegmentHasPointIndicesAndFeatures) {
             "segment " + std::to_string(inserted[1].id) + " not found in map 'other'");
 }
 
-TEST_F(StoreTest, UpdateScoresIsAllOrNothing) {
+TEST_F(StoreTest, WriteRescoreSkipsDeletedSegmentsAndRecordsTheModel) {
   std::vector<SegmentRecord> inserted;
-  test::InsertSample(*store_, "lab", 2, &inserted);
+  const int64_t scan_id = test::InsertSample(*store_, "lab", 2, &inserted);
+  const int64_t deleted_scan_id = test::InsertSample(*store_, "lab", 1);
+  ASSERT_TRUE(store_->DeleteScan("lab", deleted_scan_id).ok());
   const LabelProbabilities p = {0.9f, 0.8f, 0.7f, 0.6f, 0.5f, 0.4f};
-  ASSERT_TRUE(store_->UpdateScores({{inserted[0].id, p, 0.125}}).ok());
+  Rescore rescore;
+  rescore.model_id = 42;
+  rescore.scores = {{inserted[0].id, p, 0.125}, {999999, p, 1.0}};
+  rescore.scan_ids = {scan_id, deleted_scan_id};
+  Result<size_t> written = store_->WriteRescore(rescore);
+  ASSERT_TRUE(written.ok()) << written.status().ToString();
+  EXPECT_EQ(*written, 1u);
   Result<SegmentRecord> got = store_->GetSegment("lab", inserted[0].id);
   ASSERT_TRUE(got.ok());
   EXPECT_EQ(got->probabilities, p);
   EXPECT_DOUBLE_EQ(got->entropy, 0.125);
-
-  const LabelProbabilities q = {0.1f, 0.1f, 0.1f, 0.1f, 0.1f, 0.1f};
-  const Status missing = store_->UpdateScores({{inserted[1].id, q, 1.0}, {999999, q, 1.0}});
-  EXPECT_EQ(missing.code(), ErrorCode::kNotFound);
   got = store_->GetSegment("lab", inserted[1].id);
   ASSERT_TRUE(got.ok());
-  EXPECT_EQ(got->probabilities, inserted[1].probabilities);  // rolled back
+  EXPECT_EQ(got->probabilities, inserted[1].probabilities);  // not in the rescore
+  Result<ScanRecord> scan = store_->GetScan("lab", scan_id);
+  ASSERT_TRUE(scan.ok());
+  EXPECT_EQ(scan->model_id, 42);
 }
 
-TEST_F(StoreTest, AllSegmentFeaturesCoversEveryMap) {
+TEST_F(StoreTest, SegmentFeaturesCoverEveryMapAfterAnId) {
   std::vector<SegmentRecord> lab, other;
   test::InsertSample(*store_, "lab", 2, &lab);
   test::InsertSample(*store_, "other", 1, &other);
-  Result<std::vector<SegmentRecord>> all = store_->AllSegmentFeatures();
+  Result<std::vector<SegmentRecord>> all = store_->SegmentFeatures();
   ASSERT_TRUE(all.ok()) << all.status().ToString();
   ASSERT_EQ(all->size(), 3u);
   EXPECT_EQ((*all)[0].id, lab[0].id);
   EXPECT_EQ((*all)[2].map, "other");
+  EXPECT_EQ((*all)[2].scan_id, other[0].scan_id);
   EXPECT_EQ((*all)[2].features, other[0].features);
+  Result<std::vector<SegmentRecord>> newer = store_->SegmentFeatures(lab[0].id);
+  ASSERT_TRUE(newer.ok()) << newer.status().ToString();
+  ASSERT_EQ(newer->size(), 2u);
+  EXPECT_EQ((*newer)[0].id, lab[1].id);
+  EXPECT_EQ((*newer)[1].id, other[0].id);
 }
 
 TEST_F(StoreTest, LabelsArePutReplacedAndListed) {
