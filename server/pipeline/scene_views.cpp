@@ -7,10 +7,8 @@ namespace affmap {
 Result<SegmentedCloud> ReadSegmentedView(const Scene& scene, const SceneView& view,
                                          const PipelineConfig& config, LabelField labels,
                                          StageTimings* timings) {
-  auto cloud = ReadCloudFile(scene.folder / view.file);
-  if (!cloud.ok()) {
-    return Status(cloud.status().code(), view.file + ": " + cloud.status().message());
-  }
+  auto cloud = ReadCloudFile(scene.folder / view.file);  // its errors name the file
+  if (!cloud.ok()) return cloud.status();
   if (labels == LabelField::kRequired && !cloud->has_label()) {
     return Status(ErrorCode::kInvalidArgument, view.file + " has no label field");
   }

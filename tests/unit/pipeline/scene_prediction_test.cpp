@@ -160,6 +160,27 @@ TEST(ScenePredictionTest, AppendedTrainOnlyRowsKeepTheirOriginAndNeedTheSameProf
   }
 }
 
+// A view file cut short is refused with its name said once, then what is wrong.
+TEST(ScenePredictionTest, ATruncatedViewIsNamedOnceInTheError) {
+  const Scene scene = GeneratedScene(4250, "affmap_truncated_view_test");
+  ASSERT_EQ(scene.views.size(), 2u);
+  const fs::path view1 = scene.folder / scene.views[1].file;
+  fs::resize_file(view1, fs::file_size(view1) / 2);
+  ScenePredictionOptions prediction_options;
+  auto extractor = BuiltinFeatureExtractor(prediction_options.pipeline);
+  ASSERT_TRUE(extractor.ok()) << extractor.status().ToString();
+  auto model_file = EmbeddedDefaultModel();
+  ASSERT_TRUE(model_file.ok()) << model_file.status().ToString();
+  auto model = AffordanceModel::Create(*model_file, extractor->feature_names());
+  ASSERT_TRUE(model.ok()) << model.status().ToString();
+  auto prediction = PredictScene(scene, *extractor, *model, prediction_options);
+  ASSERT_FALSE(prediction.ok());
+  const std::string message = prediction.status().message();
+  const std::string name = scene.views[1].file + ": ";
+  EXPECT_EQ(message.find(name), 0u) << message;
+  EXPECT_EQ(message.find(name, name.size()), std::string::npos) << message;
+}
+
 TEST(ScenePredictionTest, ModelRefusesAnotherFeatureLayout) {
   auto model_file = EmbeddedDefaultModel();
   ASSERT_TRUE(model_file.ok());
