@@ -1,14 +1,31 @@
 #include "pipeline/scene_views.h"
 
+#include <filesystem>
+#include <string>
+
 #include "cloud_io/cloud_decode.h"
 
 namespace affmap {
+namespace {
+
+/// A read error of a view's file named by the scene's path for it (with its folders):
+/// ReadCloudFile names a file it cannot decode by its bare name, and the other errors by path.
+Status NamedAsTheScene(const Status& status, const std::filesystem::path& path,
+                       const std::string& scene_name) {
+  const std::string bare = path.filename().string() + ": ";
+  const std::string& message = status.message();
+  if (message.rfind(bare, 0) != 0) return status;
+  return Status(status.code(), scene_name + ": " + message.substr(bare.size()));
+}
+
+}  // namespace
 
 Result<SegmentedCloud> ReadSegmentedView(const Scene& scene, const SceneView& view,
                                          const PipelineConfig& config, LabelField labels,
                                          StageTimings* timings) {
-  auto cloud = ReadCloudFile(scene.folder / view.file);  // its errors name the file
-  if (!cloud.ok()) return cloud.status();
+  const std::filesystem::path path = scene.folder / view.file;
+  auto cloud = ReadCloudFile(path);
+  if (!cloud.ok()) return NamedAsTheScene(cloud.status(), path, view.file);
   if (labels == LabelField::kRequired && !cloud->has_label()) {
     return Status(ErrorCode::kInvalidArgument, view.file + " has no label field");
   }

@@ -283,9 +283,8 @@ Result<size_t> AffmapService::ActivateModel(int64_t id) {
   rescore->model_id = id;
   rescore->scores.insert(rescore->scores.end(), late->scores.begin(), late->scores.end());
   rescore->scan_ids.insert(rescore->scan_ids.end(), late->scan_ids.begin(), late->scan_ids.end());
-  auto written = store_->WriteRescore(*rescore);
+  auto written = store_->ActivateRescored(*rescore);
   if (!written.ok()) return written.status();
-  if (Status set = store_->SetActiveModel(id); !set.ok()) return set;
   for (const auto& state : maps_.All()) {
     state->reads.SetScores(rescore->scores);
     if (Status objects = RescoreObjects(*state); !objects.ok()) return objects;

@@ -137,7 +137,7 @@ Result<SegmentRecord> Store::GetSegment(const std::string& map, int64_t id) cons
   return impl_->Read([&](Connection& c) { return internal::ReadSegment(c, map, id); });
 }
 
-Result<size_t> Store::WriteRescore(const Rescore& rescore) {
+Result<size_t> Store::ActivateRescored(const Rescore& rescore) {
   size_t written = 0;
   Status status = impl_->Write([&](Connection& c) {
     written = 0;
@@ -151,7 +151,7 @@ Result<size_t> Store::WriteRescore(const Rescore& rescore) {
         return set;
       }
     }
-    return Status::Ok();
+    return internal::ActivateModel(c, rescore.model_id);
   });
   if (!status.ok()) return status;
   return written;

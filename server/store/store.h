@@ -128,12 +128,13 @@ struct SegmentScore {
 
 /// One model's scores for stored segments, and the scans those segments belong to.
 struct Rescore {
-  int64_t model_id = 0;
-  std::vector<SegmentScore> scores;
-  std::vector<int64_t> scan_ids;
+  int64_t model_id = 0;              ///< the model that scored them
+  std::vector<SegmentScore> scores;  ///< one per re-scored segment
+  std::vector<int64_t> scan_ids;     ///< the scans holding those segments
 };
 
-/// The store. Every method returns kNotFound for a missing map/scan/segment/model/job,
+/// The store. Every method returns kNotFound for a missing map/scan/segment/model/job (except
+/// ActivateRescored, which skips segments and scans deleted meanwhile),
 /// kIo for SQLite failures, kNoSpace when the disk is full (SQLITE_FULL, or an I/O error with
 /// ENOSPC), kUnavailable when the database stays locked past busy_timeout_ms, and kInvalidValue
 /// when values break a constraint (e.g. two segments of one scan with the same index_in_scan).
@@ -175,10 +176,11 @@ class Store {
   Result<std::vector<SegmentRecord>> ListSegments(const std::string& map) const;
   /// One segment with its point indices and features.
   Result<SegmentRecord> GetSegment(const std::string& map, int64_t id) const;
-  /// Replaces the probabilities and entropy of the segments and records the model as the one
-  /// whose scores the scans carry (their model_id), in one transaction. Segments and scans
-  /// deleted since they were read are skipped. Returns how many segments were written.
-  Result<size_t> WriteRescore(const Rescore& rescore);
+  /// In one transaction: replaces the probabilities and entropy of the segments, records the
+  /// model as the one whose scores the scans carry (their model_id) and makes it the active
+  /// model. Segments and scans deleted since they were read are skipped; a missing model is
+  /// kNotFound. Returns how many segments were written.
+  Result<size_t> ActivateRescored(const Rescore& rescore);
   /// Every segment of every map whose id is above after_id, with id, scan, map and features
   /// only, id ascending: for re-scoring (ids only grow, so after_id picks the newer ones).
   Result<std::vector<SegmentRecord>> SegmentFeatures(int64_t after_id = 0) const;

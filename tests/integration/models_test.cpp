@@ -221,16 +221,19 @@ TEST_F(ModelsTest, UploadsDuringActivationsEndWithTheActiveModelsScores) {
     }
   });
   while (uploaded == 0) std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  // Swap in pairs (the other model, then back) while uploads go on, at least one pair.
   int swaps = 0;
-  while (uploaded < kUploads || swaps % 2 == 1) {
+  bool activated = true;
+  do {
     const int64_t next = swaps % 2 == 0 ? other : first;
     auto res = client_->Post(("/v1/models/" + std::to_string(next) + "/activate").c_str(), "",
                              "application/json");
-    ASSERT_TRUE(IsJson(res, 200, "model_activated.schema.json"));
+    activated = IsJson(res, 200, "model_activated.schema.json");
+    EXPECT_TRUE(activated) << "activation " << swaps;
     ++swaps;
-  }
+  } while (activated && (uploaded < kUploads || swaps % 2 == 1));
   uploader.join();
-  EXPECT_GE(swaps, 2);
+  ASSERT_TRUE(activated);
   EXPECT_EQ(BodyJson(client_->Get("/v1/models"))["active"], first);
 
   const auto by_scan =

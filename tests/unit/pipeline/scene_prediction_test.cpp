@@ -160,11 +160,16 @@ TEST(ScenePredictionTest, AppendedTrainOnlyRowsKeepTheirOriginAndNeedTheSameProf
   }
 }
 
-// A view file cut short is refused with its name said once, then what is wrong.
+// A view file cut short is refused with its name in the scene (folders too) said once, then
+// what is wrong.
 TEST(ScenePredictionTest, ATruncatedViewIsNamedOnceInTheError) {
-  const Scene scene = GeneratedScene(4250, "affmap_truncated_view_test");
+  Scene scene = GeneratedScene(4250, "affmap_truncated_view_test");
   ASSERT_EQ(scene.views.size(), 2u);
-  const fs::path view1 = scene.folder / scene.views[1].file;
+  fs::create_directories(scene.folder / "clouds");
+  const std::string moved = "clouds/" + scene.views[1].file;
+  fs::rename(scene.folder / scene.views[1].file, scene.folder / moved);
+  scene.views[1].file = moved;
+  const fs::path view1 = scene.folder / moved;
   fs::resize_file(view1, fs::file_size(view1) / 2);
   ScenePredictionOptions prediction_options;
   auto extractor = BuiltinFeatureExtractor(prediction_options.pipeline);

@@ -51,19 +51,26 @@ TEST_F(StoreTest, GetSegmentHasPointIndicesAndFeatures) {
             "segment " + std::to_string(inserted[1].id) + " not found in map 'other'");
 }
 
-TEST_F(StoreTest, WriteRescoreSkipsDeletedSegmentsAndRecordsTheModel) {
+TEST_F(StoreTest, ActivateRescoredSkipsDeletedSegmentsAndRecordsTheModel) {
   std::vector<SegmentRecord> inserted;
   const int64_t scan_id = test::InsertSample(*store_, "lab", 2, &inserted);
   const int64_t deleted_scan_id = test::InsertSample(*store_, "lab", 1);
   ASSERT_TRUE(store_->DeleteScan("lab", deleted_scan_id).ok());
+  ModelRecord model;
+  model.name = "rescorer";
+  model.source = "trained";
+  model.model_json = "{}";
+  Result<int64_t> model_id = store_->InsertModel(model);
+  ASSERT_TRUE(model_id.ok()) << model_id.status().ToString();
   const LabelProbabilities p = {0.9f, 0.8f, 0.7f, 0.6f, 0.5f, 0.4f};
   Rescore rescore;
-  rescore.model_id = 42;
+  rescore.model_id = *model_id;
   rescore.scores = {{inserted[0].id, p, 0.125}, {999999, p, 1.0}};
   rescore.scan_ids = {scan_id, deleted_scan_id};
-  Result<size_t> written = store_->WriteRescore(rescore);
+  Result<size_t> written = store_->ActivateRescored(rescore);
   ASSERT_TRUE(written.ok()) << written.status().ToString();
   EXPECT_EQ(*written, 1u);
+  EXPECT_EQ(store_->ActiveModelId().value(), *model_id);
   Result<SegmentRecord> got = store_->GetSegment("lab", inserted[0].id);
   ASSERT_TRUE(got.ok());
   EXPECT_EQ(got->probabilities, p);
@@ -73,7 +80,18 @@ TEST_F(StoreTest, WriteRescoreSkipsDeletedSegmentsAndRecordsTheModel) {
   EXPECT_EQ(got->probabilities, inserted[1].probabilities);  // not in the rescore
   Result<ScanRecord> scan = store_->GetScan("lab", scan_id);
   ASSERT_TRUE(scan.ok());
-  EXPECT_EQ(scan->model_id, 42);
+  EXPECT_EQ(scan->model_id, *model_id);
+
+  // A model that is not stored: nothing of the rescore is kept.
+  const LabelProbabilities q = {0.1f, 0.1f, 0.1f, 0.1f, 0.1f, 0.1f};
+  rescore.model_id = *model_id + 100;
+  rescore.scores = {{inserted[1].id, q, 1.0}};
+  EXPECT_EQ(store_->ActivateRescored(rescore).status().code(), ErrorCode::kNotFound);
+  got = store_->GetSegment("lab", inserted[1].id);
+  ASSERT_TRUE(got.ok());
+  EXPECT_EQ(got->probabilities, inserted[1].probabilities);  // rolled back
+  EXPECT_EQ(store_->GetScan("lab", scan_id)->model_id, *model_id);
+  EXPECT_EQ(store_->ActiveModelId().value(), *model_id);
 }
 
 TEST_F(StoreTest, SegmentFeaturesCoverEveryMapAfterAnId) {
