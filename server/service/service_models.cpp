@@ -285,11 +285,12 @@ Result<size_t> AffmapService::ActivateModel(int64_t id) {
   rescore->scan_ids.insert(rescore->scan_ids.end(), late->scan_ids.begin(), late->scan_ids.end());
   auto written = store_->ActivateRescored(*rescore);
   if (!written.ok()) return written.status();
+  // The store names the model active now: uploads use it even if an object summary fails.
+  for (const auto& state : maps_.All()) state->reads.SetScores(rescore->scores);
+  runtime_->Activate(id, std::move(model).value());
   for (const auto& state : maps_.All()) {
-    state->reads.SetScores(rescore->scores);
     if (Status objects = RescoreObjects(*state); !objects.ok()) return objects;
   }
-  runtime_->Activate(id, std::move(model).value());
   return *written;
 }
 
