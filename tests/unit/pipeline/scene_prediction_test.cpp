@@ -17,18 +17,32 @@ namespace {
 
 namespace fs = std::filesystem;
 
+/// The built-in plugins and the embedded default model, with default options.
+struct DefaultPipeline {
+  ScenePredictionOptions options;
+  FeatureExtractor extractor;
+  AffordanceModel model;
+};
+
+/// The default pipeline, or why it could not be set up.
+Result<DefaultPipeline> MakeDefaultPipeline() {
+  const ScenePredictionOptions options;
+  auto extractor = BuiltinFeatureExtractor(options.pipeline);
+  if (!extractor.ok()) return extractor.status();
+  auto model_file = EmbeddedDefaultModel();
+  if (!model_file.ok()) return model_file.status();
+  auto model = AffordanceModel::Create(*model_file, extractor->feature_names());
+  if (!model.ok()) return model.status();
+  return DefaultPipeline{options, std::move(extractor).value(), std::move(model).value()};
+}
+
 TEST(ScenePredictionTest, DefaultModelPredictsAGeneratedScene) {
   const Scene scene = GeneratedScene(4242, "affmap_pipeline_test");  // not a default-model seed
   ASSERT_FALSE(scene.views.empty());
 
-  ScenePredictionOptions prediction_options;
-  auto extractor = BuiltinFeatureExtractor(prediction_options.pipeline);
-  ASSERT_TRUE(extractor.ok()) << extractor.status().ToString();
-  auto model_file = EmbeddedDefaultModel();
-  ASSERT_TRUE(model_file.ok()) << model_file.status().ToString();
-  auto model = AffordanceModel::Create(*model_file, extractor->feature_names());
-  ASSERT_TRUE(model.ok()) << model.status().ToString();
-  auto prediction = PredictScene(scene, *extractor, *model, prediction_options);
+  auto pipeline = MakeDefaultPipeline();
+  ASSERT_TRUE(pipeline.ok()) << pipeline.status().ToString();
+  auto prediction = PredictScene(scene, pipeline->extractor, pipeline->model, pipeline->options);
   ASSERT_TRUE(prediction.ok()) << prediction.status().ToString();
   ASSERT_EQ(prediction->views.size(), 2u);
   for (const auto& view : prediction->views) {
@@ -45,9 +59,10 @@ TEST(ScenePredictionTest, DefaultModelPredictsAGeneratedScene) {
   // Against the scene's own labels the default model beats the paper's plain re-implementation
   // (class-weighted average 0.72 precision) on this unseen scene.
   std::ostringstream progress;
-  auto rows = BuildLabelledRows({scene.folder}, *extractor, prediction_options.pipeline, progress);
+  auto rows =
+      BuildLabelledRows({scene.folder}, pipeline->extractor, pipeline->options.pipeline, progress);
   ASSERT_TRUE(rows.ok()) << rows.status().ToString();
-  auto probabilities = model->Predict(rows->features);
+  auto probabilities = pipeline->model.Predict(rows->features);
   ASSERT_TRUE(probabilities.ok());
   auto table = ComputeTable2(rows->truth, *probabilities);
   ASSERT_TRUE(table.ok());
@@ -171,14 +186,9 @@ TEST(ScenePredictionTest, ATruncatedViewIsNamedOnceInTheError) {
   scene.views[1].file = moved;
   const fs::path view1 = scene.folder / moved;
   fs::resize_file(view1, fs::file_size(view1) / 2);
-  ScenePredictionOptions prediction_options;
-  auto extractor = BuiltinFeatureExtractor(prediction_options.pipeline);
-  ASSERT_TRUE(extractor.ok()) << extractor.status().ToString();
-  auto model_file = EmbeddedDefaultModel();
-  ASSERT_TRUE(model_file.ok()) << model_file.status().ToString();
-  auto model = AffordanceModel::Create(*model_file, extractor->feature_names());
-  ASSERT_TRUE(model.ok()) << model.status().ToString();
-  auto prediction = PredictScene(scene, *extractor, *model, prediction_options);
+  auto pipeline = MakeDefaultPipeline();
+  ASSERT_TRUE(pipeline.ok()) << pipeline.status().ToString();
+  auto prediction = PredictScene(scene, pipeline->extractor, pipeline->model, pipeline->options);
   ASSERT_FALSE(prediction.ok());
   const std::string message = prediction.status().message();
   const std::string name = scene.views[1].file + ": ";
