@@ -650,6 +650,69 @@ class HypothesisBuilder {
     }
   }
 
+  /// Calls visit(entry) for each entry of the occupied cells of column (x, y) whose layers lie
+  /// in [z_low, z_high] above the ignored floor band.
+  template <typename Visit>
+  void ForEachEntryInColumn(int x, int y, int z_low, int z_high, Visit&& visit) const {
+    const auto runs = grid_.runs();
+    for (uint32_t r : grid_.ColumnFrom(Eigen::Vector3i(x, y, z_low))) {
+      const Eigen::Vector3i cell = VoxelOfKey(runs[r].key);
+      if (cell.z() > z_high) break;
+      if (InIgnoredBand(cell)) continue;
+      for (const CellEntry& entry : grid_.items(runs[r])) visit(entry);
+    }
+  }
+
+  /// The pushes of object o taken as a solid prism: its whole outline from above (the convex
+  /// hull of its footprint points) from PrismBottom up to its top. A box's hidden back face, or
+  /// its top over a lower neighbour, then meets what the rows of its visible cells never reach.
+  /// Per direction, the columns of the strip ahead of the outline's leading edge (one row of
+  /// columns across at a time) are searched for cells of objects that may block it (as in
+  /// MayBlock, walls too) in the prism's layers.
+  void MeasurePrismPushes(int o, ObjectHypothesis& object) const {
+    object.prism_hits.fill(0);
+    object.prism_free_m.fill(limits_.block_clearance_m + config_.voxel_m);
+    const std::vector<Eigen::Vector2f> outline = ConvexOutline(footprint_points_[o]);
+    if (outline.empty()) return;
+    const float voxel_m = config_.voxel_m, margin_m = 0.5f * voxel_m;
+    const auto cell_of = [voxel_m](float m) { return static_cast<int>(std::floor(m / voxel_m)); };
+    const int z_low = cell_of(PrismBottom(o)), z_high = cell_of(object.z_max_m);
+    for (int d = 0; d < 4; ++d) {
+      const Eigen::Vector2f u(kDirections[d][0], kDirections[d][1]);
+      const int axis = u.x() != 0 ? 0 : 1, across = 1 - axis;
+      const float sign = u[axis], lateral_sign = Eigen::Vector2f(-u.y(), u.x())[across];
+      float low_m = INFINITY, high_m = -INFINITY;
+      for (const Eigen::Vector2f& p : outline) {
+        low_m = std::min(low_m, p[across]), high_m = std::max(high_m, p[across]);
+      }
+      for (int i = cell_of(low_m - margin_m); i <= cell_of(high_m + margin_m); ++i) {
+        const float w_a = lateral_sign * i * voxel_m, w_b = lateral_sign * (i + 1) * voxel_m;
+        float nearest_m = 0, furthest_m = 0;
+        if (!LeadingEdgeRange(outline, u, std::min(w_a, w_b), std::max(w_a, w_b), margin_m,
+                              nearest_m, furthest_m)) {
+          continue;
+        }
+        const float from_m = sign * (nearest_m - margin_m);
+        const float to_m = sign * (furthest_m + limits_.block_clearance_m);
+        for (int k = cell_of(std::min(from_m, to_m)); k <= cell_of(std::max(from_m, to_m)); ++k) {
+          const int x = axis == 0 ? k : i, y = axis == 0 ? i : k;
+          ForEachEntryInColumn(x, y, z_low, z_high, [&](const CellEntry& entry) {
+            if (!MayBlock(o, entry.segment, true)) return;
+            const float gap_m = TravelToPoint(outline, entry.mean.head<2>(), u, margin_m);
+            if (gap_m > limits_.block_clearance_m) return;
+            ++object.prism_hits[d];
+            object.prism_free_m[d] = std::min(object.prism_free_m[d], std::max(gap_m, 0.f));
+          });
+        }
+      }
+    }
+  }
+
+  /// The bottom (metres) of object o taken as a solid prism: the floor when nothing supports it
+  /// (everything rests on something, and the view seldom shows an object's foot), else its
+  /// lowest point.
+  float PrismBottom(int o) const { return supporters_[o].empty() ? 0.f : out_.objects[o].z_min_m; }
+
   void MeasureLift(int o, ObjectHypothesis& object) {
     const int steps =
         std::max(1, static_cast<int>(std::lround(limits_.lift_clearance_m / config_.voxel_m)));
@@ -699,6 +762,7 @@ class HypothesisBuilder {
   void MeasureEvidence(int o) {
     ObjectHypothesis& object = out_.objects[o];
     MeasurePushes(o, object);
+    MeasurePrismPushes(o, object);
     MeasureLift(o, object);
     MeasureParts(object);
     ApplyRules(object);

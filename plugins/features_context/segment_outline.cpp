@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 namespace affmap::plugins {
 namespace {
@@ -35,6 +36,18 @@ bool ChordAt(const std::vector<Eigen::Vector2f>& outline, const Eigen::Vector2f&
   return front >= back;
 }
 
+/// The outline's lateral extent (across u, positive to its left).
+std::pair<float, float> LateralExtent(const std::vector<Eigen::Vector2f>& outline,
+                                      const Eigen::Vector2f& u) {
+  const Eigen::Vector2f left(-u.y(), u.x());
+  float w_min = INFINITY, w_max = -INFINITY;
+  for (const Eigen::Vector2f& corner : outline) {
+    w_min = std::min(w_min, corner.dot(left));
+    w_max = std::max(w_max, corner.dot(left));
+  }
+  return {w_min, w_max};
+}
+
 }  // namespace
 
 std::vector<Eigen::Vector2f> ConvexOutline(std::vector<Eigen::Vector2f> points) {
@@ -59,15 +72,36 @@ std::vector<Eigen::Vector2f> ConvexOutline(std::vector<Eigen::Vector2f> points) 
   return hull;
 }
 
+bool LeadingEdgeRange(const std::vector<Eigen::Vector2f>& outline, const Eigen::Vector2f& u,
+                      float w_low_m, float w_high_m, float margin_m, float& nearest_m,
+                      float& furthest_m) {
+  if (outline.empty()) return false;
+  const auto [w_min, w_max] = LateralExtent(outline, u);
+  if (w_high_m < w_min - margin_m || w_low_m > w_max + margin_m) return false;
+  // TravelToPoint takes a point beside the outline (within the margin) at the outline's side.
+  const float low = std::clamp(w_low_m, w_min, w_max), high = std::clamp(w_high_m, w_min, w_max);
+  // The leading edge of a convex outline is concave in w: its least value over the band lies at
+  // an end of the band, its greatest at an end or at a corner inside.
+  nearest_m = INFINITY, furthest_m = -INFINITY;
+  for (const float w : {low, high}) {
+    float back = 0, front = 0;
+    if (!ChordAt(outline, u, w, back, front)) continue;
+    nearest_m = std::min(nearest_m, front);
+    furthest_m = std::max(furthest_m, front);
+  }
+  const Eigen::Vector2f left(-u.y(), u.x());
+  for (const Eigen::Vector2f& corner : outline) {
+    const float w = corner.dot(left);
+    if (w > low && w < high) furthest_m = std::max(furthest_m, corner.dot(u));
+  }
+  return furthest_m >= nearest_m;
+}
+
 float TravelToPoint(const std::vector<Eigen::Vector2f>& outline, const Eigen::Vector2f& point,
                     const Eigen::Vector2f& u, float margin_m) {
   if (outline.empty() || !point.allFinite()) return INFINITY;
   const Eigen::Vector2f left(-u.y(), u.x());
-  float w_min = INFINITY, w_max = -INFINITY;
-  for (const Eigen::Vector2f& corner : outline) {
-    w_min = std::min(w_min, corner.dot(left));
-    w_max = std::max(w_max, corner.dot(left));
-  }
+  const auto [w_min, w_max] = LateralExtent(outline, u);
   const float w = point.dot(left);
   if (w < w_min - margin_m || w > w_max + margin_m) return INFINITY;
   float back = 0, front = 0;
