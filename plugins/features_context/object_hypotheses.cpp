@@ -663,48 +663,60 @@ class HypothesisBuilder {
     }
   }
 
+  /// The index of the grid cell holding a coordinate (metres).
+  int CellOf(float m) const { return static_cast<int>(std::floor(m / config_.voxel_m)); }
+
+  /// Calls visit(x, y) for each column of cells that may hold a point the outline meets within
+  /// the clearance when pushed in direction d (TravelToPoint's margins included): one row of
+  /// columns across the push at a time, from its leading edge there to the clearance ahead.
+  template <typename Visit>
+  void ForEachColumnAhead(const std::vector<Eigen::Vector2f>& outline, int d, Visit&& visit) const {
+    const Eigen::Vector2f u(kDirections[d][0], kDirections[d][1]);
+    const int axis = u.x() != 0 ? 0 : 1, across = 1 - axis;
+    const float sign = u[axis], lateral_sign = Eigen::Vector2f(-u.y(), u.x())[across];
+    const float voxel_m = config_.voxel_m, margin_m = 0.5f * voxel_m;
+    float low_m = INFINITY, high_m = -INFINITY;
+    for (const Eigen::Vector2f& p : outline) {
+      low_m = std::min(low_m, p[across]), high_m = std::max(high_m, p[across]);
+    }
+    for (int i = CellOf(low_m - margin_m); i <= CellOf(high_m + margin_m); ++i) {
+      const float w_a = lateral_sign * i * voxel_m, w_b = lateral_sign * (i + 1) * voxel_m;
+      float nearest_m = 0, furthest_m = 0;
+      if (!LeadingEdgeRange(outline, u, std::min(w_a, w_b), std::max(w_a, w_b), margin_m, nearest_m,
+                            furthest_m)) {
+        continue;
+      }
+      const float from_m = sign * (nearest_m - margin_m);
+      const float to_m = sign * (furthest_m + limits_.block_clearance_m);
+      for (int k = CellOf(std::min(from_m, to_m)); k <= CellOf(std::max(from_m, to_m)); ++k) {
+        visit(axis == 0 ? k : i, axis == 0 ? i : k);
+      }
+    }
+  }
+
   /// The pushes of object o taken as a solid prism: its whole outline from above (the convex
   /// hull of its footprint points) from PrismBottom up to its top. A box's hidden back face, or
   /// its top over a lower neighbour, then meets what the rows of its visible cells never reach.
-  /// Per direction, the columns of the strip ahead of the outline's leading edge (one row of
-  /// columns across at a time) are searched for cells of objects that may block it (as in
-  /// MayBlock, walls too) in the prism's layers.
+  /// A cell entry of an object that may block it (as in MayBlock, walls too) in the prism's
+  /// layers blocks when TravelToPoint of the object's outline meets it within the clearance.
   void MeasurePrismPushes(int o, ObjectHypothesis& object) const {
     object.prism_hits.fill(0);
     object.prism_free_m.fill(limits_.block_clearance_m + config_.voxel_m);
     const std::vector<Eigen::Vector2f> outline = ConvexOutline(footprint_points_[o]);
     if (outline.empty()) return;
-    const float voxel_m = config_.voxel_m, margin_m = 0.5f * voxel_m;
-    const auto cell_of = [voxel_m](float m) { return static_cast<int>(std::floor(m / voxel_m)); };
-    const int z_low = cell_of(PrismBottom(o)), z_high = cell_of(object.z_max_m);
+    const float margin_m = 0.5f * config_.voxel_m;
+    const int z_low = CellOf(PrismBottom(o)), z_high = CellOf(object.z_max_m);
     for (int d = 0; d < 4; ++d) {
       const Eigen::Vector2f u(kDirections[d][0], kDirections[d][1]);
-      const int axis = u.x() != 0 ? 0 : 1, across = 1 - axis;
-      const float sign = u[axis], lateral_sign = Eigen::Vector2f(-u.y(), u.x())[across];
-      float low_m = INFINITY, high_m = -INFINITY;
-      for (const Eigen::Vector2f& p : outline) {
-        low_m = std::min(low_m, p[across]), high_m = std::max(high_m, p[across]);
-      }
-      for (int i = cell_of(low_m - margin_m); i <= cell_of(high_m + margin_m); ++i) {
-        const float w_a = lateral_sign * i * voxel_m, w_b = lateral_sign * (i + 1) * voxel_m;
-        float nearest_m = 0, furthest_m = 0;
-        if (!LeadingEdgeRange(outline, u, std::min(w_a, w_b), std::max(w_a, w_b), margin_m,
-                              nearest_m, furthest_m)) {
-          continue;
-        }
-        const float from_m = sign * (nearest_m - margin_m);
-        const float to_m = sign * (furthest_m + limits_.block_clearance_m);
-        for (int k = cell_of(std::min(from_m, to_m)); k <= cell_of(std::max(from_m, to_m)); ++k) {
-          const int x = axis == 0 ? k : i, y = axis == 0 ? i : k;
-          ForEachEntryInColumn(x, y, z_low, z_high, [&](const CellEntry& entry) {
-            if (!MayBlock(o, entry.segment, true)) return;
-            const float gap_m = TravelToPoint(outline, entry.mean.head<2>(), u, margin_m);
-            if (gap_m > limits_.block_clearance_m) return;
-            ++object.prism_hits[d];
-            object.prism_free_m[d] = std::min(object.prism_free_m[d], std::max(gap_m, 0.f));
-          });
-        }
-      }
+      const auto test = [&](const CellEntry& entry) {
+        if (!MayBlock(o, entry.segment, true)) return;
+        const float gap_m = TravelToPoint(outline, entry.mean.head<2>(), u, margin_m);
+        if (gap_m > limits_.block_clearance_m) return;
+        ++object.prism_hits[d];
+        object.prism_free_m[d] = std::min(object.prism_free_m[d], std::max(gap_m, 0.f));
+      };
+      ForEachColumnAhead(outline, d,
+                         [&](int x, int y) { ForEachEntryInColumn(x, y, z_low, z_high, test); });
     }
   }
 

@@ -65,7 +65,8 @@ struct ObjectHypothesis {
   std::array<int, 4> push_hits{};      ///< front, left, back, right (base frame)
   std::array<float, 4> push_free_m{};  ///< free travel to the nearest blocker, or clearance + voxel
   std::array<int, 4> push_hits_above{};  ///< the same sweep extended upwards (occlusion)
-  std::array<int, 4> prism_hits{};       ///< blocker points met by the object as a solid prism
+  std::array<int, 4> prism_hits{};  ///< front, left, back, right: blocker segments' cell entries
+                                    ///< met by the object as a solid prism
   std::array<float, 4> prism_free_m{};   ///< that prism's free travel, or clearance + voxel
   float min_part_width_m = 1.f;          ///< thinnest reachable segment
   int thin_parts = 0;                    ///< reachable segments at most grip_max_width wide

@@ -20,11 +20,13 @@ std::vector<Eigen::Vector2f> ConvexOutline(std::vector<Eigen::Vector2f> points);
 float TravelToPoint(const std::vector<Eigen::Vector2f>& outline, const Eigen::Vector2f& point,
                     const Eigen::Vector2f& u, float margin_m);
 
-/// Where the outline's leading edge along the unit direction u lies (metres along u, at least
-/// nearest_m and at most furthest_m) for the lateral coordinates (across u, positive to its
-/// left) in [w_low_m, w_high_m]: the span that a point of that band must be ahead of for
-/// TravelToPoint to meet it. False when the whole band lies more than margin_m beside the
-/// outline (or the outline is empty).
+/// Where the outline's leading edge along the unit direction u lies (metres along u, from
+/// nearest_m to furthest_m) for the lateral coordinates (across u, positive to its left) in
+/// [w_low_m, w_high_m], the band clamped to the outline's lateral extent as TravelToPoint clamps
+/// a point beside it. TravelToPoint meets a point of the band within clearance only when the
+/// point lies from nearest_m - margin_m to furthest_m + clearance along u. False, with the
+/// outputs unspecified, when the whole band lies more than margin_m beside the outline (or the
+/// outline is empty).
 bool LeadingEdgeRange(const std::vector<Eigen::Vector2f>& outline, const Eigen::Vector2f& u,
                       float w_low_m, float w_high_m, float margin_m, float& nearest_m,
                       float& furthest_m);

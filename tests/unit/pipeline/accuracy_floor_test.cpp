@@ -53,11 +53,11 @@ TEST_P(AccuracyFloorTest, DefaultModelStaysAboveTheMeasuredFigures) {
   EXPECT_GE(table->average_weighted.recall, floor.min_weighted_recall) << shown.str();
 }
 
-// Measured (README, Accuracy): synthetic-office 80.1 / 79.4 positive, 92.7 / 92.4 weighted;
-// mosd-affordance 85.6 / 92.0 positive, 79.6 / 80.7 weighted.
+// Measured (README, Accuracy): synthetic-office 79.0 / 80.7 positive, 92.8 / 92.4 weighted;
+// mosd-affordance 85.8 / 91.8 positive, 79.8 / 80.7 weighted.
 INSTANTIATE_TEST_SUITE_P(
     SharedData, AccuracyFloorTest,
-    ::testing::Values(AccuracyFloor{"synthetic-office", 0.79, 0.78, 0.92, 0.92},
+    ::testing::Values(AccuracyFloor{"synthetic-office", 0.78, 0.79, 0.92, 0.92},
                       AccuracyFloor{"mosd-affordance", 0.85, 0.91, 0.79, 0.80}),
     [](const ::testing::TestParamInfo<AccuracyFloor>& info) {
       return info.param.data_set[0] == 's' ? std::string("synthetic_office")

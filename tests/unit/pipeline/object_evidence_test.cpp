@@ -115,23 +115,29 @@ TEST(ObjectEvidenceTest, APostBesideATopsEdgeBlocksOnlyThePushTowardsIt) {
   EXPECT_LT(top.push_free_m[1], 0.02f);
 }
 
-TEST(ObjectEvidenceTest, ALowerBoxBehindATallerOneBlocksItsPushAsASolidPrism) {
+TEST(ObjectEvidenceTest, LowerBoxesBehindAndBesideATallerOneBlockItsPushesAsASolidPrism) {
   HandBuiltView scene = HeadView();
-  // Two boxes on the floor of which the view shows only the tops: a 0.70 m one and, 0.06 m
-  // behind it, a 0.50 m one. No visible cell of the front box shares a 2 cm layer with the back
-  // box, so the rows of its cells miss the block. As a solid prism (its outline, from the floor,
-  // since nothing supports it, to its top) it meets the back box's top.
+  // Three boxes on the floor of which the view shows only the tops: a 0.70 m one, a 0.50 m one
+  // 0.06 m behind it and a 0.30 m one 0.04 m to its right. No visible cell of the tall box
+  // shares a 2 cm layer with the others, so the rows of its cells miss both blocks. As a solid
+  // prism (its outline, from the floor, since nothing supports it, to its top) it meets them.
   scene.AddSegment(FacePoints({1.0f, -0.2f, 0.0f}, {1.4f, 0.2f, 0.70f}, Face::kTop));
   scene.AddSegment(FacePoints({1.46f, -0.2f, 0.0f}, {1.8f, 0.2f, 0.50f}, Face::kTop));
+  scene.AddSegment(FacePoints({1.0f, -0.54f, 0.0f}, {1.4f, -0.24f, 0.30f}, Face::kTop));
   const affmap_segmented_view view = scene.Abi();
   const ViewHypotheses h = RuleHypotheses(view);
   ASSERT_NE(h.segment_object[0], h.segment_object[1]);
+  ASSERT_NE(h.segment_object[0], h.segment_object[2]);
   const ObjectHypothesis& box = h.objects[h.segment_object[0]];
   EXPECT_EQ(box.num_supporters, 0);
-  EXPECT_EQ(box.push_hits[0], 0) << "the rows of the visible cells miss it";
+  EXPECT_EQ(box.push_hits[0], 0) << "the rows of the visible cells miss the box behind";
+  EXPECT_EQ(box.push_hits[3], 0) << "and the one to the right";
+  // The free travel is measured between voxel means, which lie up to 1 cm inside the faces.
   EXPECT_GT(box.prism_hits[0], 0);
-  EXPECT_NEAR(box.prism_free_m[0], 0.06f, 0.015f);
-  for (int d = 1; d < 4; ++d) {
+  EXPECT_NEAR(box.prism_free_m[0], 0.065f, 0.011f);
+  EXPECT_GT(box.prism_hits[3], 0);
+  EXPECT_NEAR(box.prism_free_m[3], 0.05f, 0.011f);
+  for (int d : {1, 2}) {
     EXPECT_EQ(box.prism_hits[d], 0) << "direction " << d;
     EXPECT_GT(box.prism_free_m[d], ProfileLimits{}.block_clearance_m) << "direction " << d;
   }

@@ -77,17 +77,24 @@ TEST(SegmentOutlineTest, PointAndLineOutlinesAndADiagonalPush) {
 }
 
 TEST(SegmentOutlineTest, TheLeadingEdgeOfABandSpansItsEndsAndTheCornersBetween) {
-  // The diamond's leading edge pushed forward is x = 1 - |w| (w = y): over the band
-  // w in [-0.25, 0.5] it runs from 0.5 (at w = 0.5) to 1 (the corner at w = 0).
-  const auto diamond = ConvexOutline({{1, 0}, {0, 1}, {-1, 0}, {0, -1}});
+  // A right triangle with its right angle at the origin: pushed forward (lateral w = y) its
+  // leading edge is x = 1 - y, so over y in [0.25, 0.5] it runs from 0.5 to 0.75.
+  const auto triangle = ConvexOutline({{0, 0}, {1, 0}, {0, 1}});
   float nearest = 0, furthest = 0;
+  ASSERT_TRUE(LeadingEdgeRange(triangle, kForward, 0.25f, 0.5f, 0.01f, nearest, furthest));
+  EXPECT_NEAR(nearest, 0.5f, 1e-6f);
+  EXPECT_NEAR(furthest, 0.75f, 1e-6f);
+  // Pushed left the lateral coordinate is -x: x in [0.25, 0.5] leads at y = 1 - x. Taken as +x,
+  // the band would lie beside the triangle.
+  ASSERT_TRUE(LeadingEdgeRange(triangle, kLeft, -0.5f, -0.25f, 0.01f, nearest, furthest));
+  EXPECT_NEAR(nearest, 0.5f, 1e-6f);
+  EXPECT_NEAR(furthest, 0.75f, 1e-6f);
+  EXPECT_FALSE(LeadingEdgeRange(triangle, kLeft, 0.25f, 0.5f, 0.01f, nearest, furthest));
+  // A corner inside the band leads: the diamond's at w = 0 over the band [-0.25, 0.5].
+  const auto diamond = ConvexOutline({{1, 0}, {0, 1}, {-1, 0}, {0, -1}});
   ASSERT_TRUE(LeadingEdgeRange(diamond, kForward, -0.25f, 0.5f, 0.01f, nearest, furthest));
   EXPECT_NEAR(nearest, 0.5f, 1e-6f);
   EXPECT_NEAR(furthest, 1.f, 1e-6f);
-  // Pushed left the lateral coordinate is -x: the band x in [0.5, 0.75] leads at y = 1 - x.
-  ASSERT_TRUE(LeadingEdgeRange(diamond, kLeft, -0.75f, -0.5f, 0.01f, nearest, furthest));
-  EXPECT_NEAR(nearest, 0.25f, 1e-6f);
-  EXPECT_NEAR(furthest, 0.5f, 1e-6f);
   // A band within the margin beside the outline takes the outline's side; one beyond, nothing.
   ASSERT_TRUE(LeadingEdgeRange(diamond, kForward, 1.005f, 1.02f, 0.01f, nearest, furthest));
   EXPECT_NEAR(nearest, 0.f, 1e-6f);
