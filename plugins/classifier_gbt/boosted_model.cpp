@@ -91,6 +91,27 @@ LabelEnsemble TrainLabel(const Eigen::MatrixXf& features, const BinMatrix& bins,
   return ensemble;
 }
 
+/// options.bags ensembles of one label, one seed apart, as one ensemble: the same prior (it does
+/// not depend on the seed) and every bag's trees with their leaves divided by the count, so
+/// that the sum of the trees is the bags' mean log-odds.
+LabelEnsemble TrainBaggedLabel(const Eigen::MatrixXf& features, const BinMatrix& bins,
+                               const FeatureBins& edges, const TargetMatrix& targets,
+                               Eigen::Index label, const BoostOptions& options) {
+  LabelEnsemble bagged;
+  BoostOptions bag_options = options;
+  for (int bag = 0; bag < options.bags; ++bag) {
+    bag_options.seed = options.seed + static_cast<uint64_t>(bag);
+    LabelEnsemble one = TrainLabel(features, bins, edges, targets, label, bag_options);
+    bagged.base_score = one.base_score;
+    bagged.positives = one.positives;
+    for (RegressionTree& tree : one.trees) {
+      for (TreeNode& node : tree.nodes) node.value /= static_cast<float>(options.bags);
+      bagged.trees.push_back(std::move(tree));
+    }
+  }
+  return bagged;
+}
+
 }  // namespace
 
 Model TrainModel(const Eigen::MatrixXf& features, const TargetMatrix& targets,
@@ -102,7 +123,7 @@ Model TrainModel(const Eigen::MatrixXf& features, const TargetMatrix& targets,
   const FeatureBins edges = FeatureBins::Fit(features, options.max_bins);
   const BinMatrix bins = edges.Apply(features);
   for (Eigen::Index label = 0; label < targets.cols(); ++label) {
-    model.labels.push_back(TrainLabel(features, bins, edges, targets, label, options));
+    model.labels.push_back(TrainBaggedLabel(features, bins, edges, targets, label, options));
   }
   return model;
 }

@@ -22,6 +22,10 @@ struct BoostOptions {
   /// trades recall for precision at the 0.5 threshold, over 1 the other way. Hessian sums
   /// (min_child_hessian) are then in weighted rows.
   double positive_weight = 1.0;
+  /// Independent ensembles per label (sampling seeds seed, seed + 1, ...) whose log-odds are
+  /// averaged: their trees are kept side by side with every leaf divided by the count. More
+  /// bags cost training time and model size in proportion and remove most of the seed's spread.
+  int bags = 1;
 };
 
 /// One label: the prior log-odds plus the trees' sum is the label's log-odds.

@@ -46,6 +46,7 @@ OptionReader Count(Integer* (*field)(BoostOptions*), long long low, long long hi
 const std::map<std::string, OptionReader>& Readers() {
   static const std::map<std::string, OptionReader> readers = {
       {"num_trees", Count<int>([](BoostOptions* o) { return &o->num_trees; }, 1, 5000)},
+      {"bags", Count<int>([](BoostOptions* o) { return &o->bags; }, 1, 20)},
       {"max_depth", Count<int>([](BoostOptions* o) { return &o->tree.max_depth; }, 1, 12)},
       {"max_bins", Count<int>([](BoostOptions* o) { return &o->max_bins; }, 2, 256)},
       {"seed", Count<uint64_t>([](BoostOptions* o) { return &o->seed; }, 0, kLargestSeed)},
@@ -89,6 +90,7 @@ json BoostOptionsToJson(const BoostOptions& options) {
                    {"column_subsample", options.column_subsample}};
   // Recorded only when set, so that builds without the option still read the file.
   if (options.positive_weight != 1.0) recorded["positive_weight"] = options.positive_weight;
+  if (options.bags != 1) recorded["bags"] = options.bags;
   return recorded;
 }
 

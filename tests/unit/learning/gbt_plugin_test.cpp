@@ -110,6 +110,34 @@ TEST(GbtPluginTest, PositiveWeightScalesThePositivesInThePriorAndTheLoss) {
   EXPECT_NEAR(p[1], Sigmoid(std::log(0.5) + 3.0), 1e-6);
 }
 
+// Three bags of five sampled trees from seed 4 are the mean log-odds of three models trained
+// alone with seeds 4, 5 and 6: one ensemble of their 15 trees, every leaf divided by 3.
+TEST(GbtPluginTest, BagsAverageTheLogOddsOfModelsOneSeedApart) {
+  const XorData data = MakeXor(20, 0.2f);
+  const XorData test = MakeXor(5, 0.1f);
+  double mean_log_odds[20] = {};
+  for (int seed = 4; seed <= 6; ++seed) {
+    RawGbt alone;
+    const std::string options =
+        R"({"num_trees": 5, "row_subsample": 0.5, "seed": )" + std::to_string(seed) + "}";
+    ASSERT_FALSE(
+        alone.Train(data.features, data.targets, data.rows, 2, 1, options.c_str()).is_null());
+    const std::vector<float> p = alone.Predict(test.features, test.rows, 2, 1);
+    ASSERT_EQ(p.size(), 20u);
+    for (size_t i = 0; i < p.size(); ++i) mean_log_odds[i] += std::log(p[i] / (1 - p[i])) / 3;
+  }
+  RawGbt bagged;
+  const json parameters = bagged.Train(data.features, data.targets, data.rows, 2, 1,
+                                       R"({"num_trees": 5, "row_subsample": 0.5, "seed": 4,
+                                           "bags": 3})");
+  ASSERT_FALSE(parameters.is_null()) << bagged.error();
+  EXPECT_EQ(parameters["labels"][0]["trees"].size(), 15u);
+  EXPECT_EQ(parameters["options"]["bags"], 3);
+  const std::vector<float> p = bagged.Predict(test.features, test.rows, 2, 1);
+  ASSERT_EQ(p.size(), 20u);
+  for (size_t i = 0; i < p.size(); ++i) EXPECT_NEAR(p[i], Sigmoid(mean_log_odds[i]), 1e-4) << i;
+}
+
 TEST(GbtPluginTest, LearnsXorWhichTheLogisticRegressionCannot) {
   const XorData train = MakeXor(50, 0.2f);
   const XorData test = MakeXor(9, 0.15f);
@@ -177,6 +205,8 @@ TEST(GbtPluginTest, OptionsAreCheckedByName) {
   EXPECT_FALSE(RawGbt(R"({"row_subsample": 1.5})").created());
   EXPECT_FALSE(RawGbt(R"({"bogus": 1})").created());
   EXPECT_FALSE(RawGbt(R"({"positive_weight": 0})").created());
+  EXPECT_FALSE(RawGbt(R"({"bags": 0})").created());
+  EXPECT_FALSE(RawGbt(R"({"bags": 21})").created());
   RawGbt classifier;
   EXPECT_TRUE(classifier.Train({0, 1}, {0, 1}, 2, 1, 1, R"({"max_depth": 13})").is_null());
   EXPECT_EQ(classifier.error(), "option max_depth must be an integer in [1, 12]");
