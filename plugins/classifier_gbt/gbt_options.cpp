@@ -88,7 +88,8 @@ json BoostOptionsToJson(const BoostOptions& options) {
                    {"min_split_gain", options.tree.min_split_gain},
                    {"row_subsample", options.row_subsample},
                    {"column_subsample", options.column_subsample}};
-  // Recorded only when set, so that builds without the option still read the file.
+  // Recorded only when not the default, so that builds without these options still read the
+  // files that do not use them.
   if (options.positive_weight != 1.0) recorded["positive_weight"] = options.positive_weight;
   if (options.bags != 1) recorded["bags"] = options.bags;
   return recorded;

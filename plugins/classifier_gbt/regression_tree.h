@@ -17,6 +17,7 @@ struct TreeNode {
   int left = -1;
   int right = -1;
   float value = 0.0f;  ///< the leaf's additive score (log-odds), already scaled by the rate
+                       ///< (and divided by the number of bags, BoostOptions::bags)
 };
 
 /// A tree as a node array; node 0 is the root.

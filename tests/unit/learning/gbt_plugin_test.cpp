@@ -3,6 +3,7 @@
 // input errors.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <nlohmann/json.hpp>
 #include <string>
@@ -111,31 +112,45 @@ TEST(GbtPluginTest, PositiveWeightScalesThePositivesInThePriorAndTheLoss) {
 }
 
 // Three bags of five sampled trees from seed 4 are the mean log-odds of three models trained
-// alone with seeds 4, 5 and 6: one ensemble of their 15 trees, every leaf divided by 3.
+// alone with seeds 4, 5 and 6: one ensemble of their 15 trees, every leaf divided by 3. The
+// positive weight 0.5 makes the shared prior ln 0.5, so a prior summed over the bags shows.
 TEST(GbtPluginTest, BagsAverageTheLogOddsOfModelsOneSeedApart) {
   const XorData data = MakeXor(20, 0.2f);
   const XorData test = MakeXor(5, 0.1f);
-  double mean_log_odds[20] = {};
+  const std::string common = R"({"num_trees": 5, "row_subsample": 0.5, "positive_weight": 0.5, )";
+  std::vector<double> mean_log_odds(test.rows), seed_four_log_odds;
   for (int seed = 4; seed <= 6; ++seed) {
     RawGbt alone;
-    const std::string options =
-        R"({"num_trees": 5, "row_subsample": 0.5, "seed": )" + std::to_string(seed) + "}";
+    const std::string options = common + R"("seed": )" + std::to_string(seed) + "}";
     ASSERT_FALSE(
         alone.Train(data.features, data.targets, data.rows, 2, 1, options.c_str()).is_null());
     const std::vector<float> p = alone.Predict(test.features, test.rows, 2, 1);
-    ASSERT_EQ(p.size(), 20u);
-    for (size_t i = 0; i < p.size(); ++i) mean_log_odds[i] += std::log(p[i] / (1 - p[i])) / 3;
+    ASSERT_EQ(p.size(), test.rows);
+    for (size_t i = 0; i < p.size(); ++i) {
+      const double log_odds = std::log(p[i] / (1 - p[i]));
+      mean_log_odds[i] += log_odds / 3;
+      if (seed == 4) seed_four_log_odds.push_back(log_odds);
+    }
   }
-  RawGbt bagged;
-  const json parameters = bagged.Train(data.features, data.targets, data.rows, 2, 1,
-                                       R"({"num_trees": 5, "row_subsample": 0.5, "seed": 4,
-                                           "bags": 3})");
+  RawGbt bagged, loaded;
+  const std::string options = common + R"("seed": 4, "bags": 3})";
+  const json parameters =
+      bagged.Train(data.features, data.targets, data.rows, 2, 1, options.c_str());
   ASSERT_FALSE(parameters.is_null()) << bagged.error();
   EXPECT_EQ(parameters["labels"][0]["trees"].size(), 15u);
+  EXPECT_NEAR(parameters["labels"][0]["base_score"].get<double>(), std::log(0.5), 1e-12);
   EXPECT_EQ(parameters["options"]["bags"], 3);
   const std::vector<float> p = bagged.Predict(test.features, test.rows, 2, 1);
-  ASSERT_EQ(p.size(), 20u);
-  for (size_t i = 0; i < p.size(); ++i) EXPECT_NEAR(p[i], Sigmoid(mean_log_odds[i]), 1e-4) << i;
+  ASSERT_EQ(p.size(), test.rows);
+  double largest_seed_effect = 0;
+  for (size_t i = 0; i < p.size(); ++i) {
+    EXPECT_NEAR(p[i], Sigmoid(mean_log_odds[i]), 1e-5) << i;
+    largest_seed_effect =
+        std::max(largest_seed_effect, std::abs(seed_four_log_odds[i] - mean_log_odds[i]));
+  }
+  EXPECT_GT(largest_seed_effect, 1e-3) << "the bags' seeds must differ";
+  ASSERT_TRUE(loaded.Load(parameters)) << loaded.error();
+  EXPECT_EQ(loaded.Predict(test.features, test.rows, 2, 1), p);
 }
 
 TEST(GbtPluginTest, LearnsXorWhichTheLogisticRegressionCannot) {

@@ -143,6 +143,31 @@ TEST(ObjectEvidenceTest, LowerBoxesBehindAndBesideATallerOneBlockItsPushesAsASol
   }
 }
 
+TEST(ObjectEvidenceTest, ASupportedObjectsPrismStartsAtItsLowestPointNotTheFloor) {
+  HandBuiltView scene = HeadView();
+  // A 0.40 m box on the floor, a smaller box (front and top seen) resting on it, and a 0.30 m
+  // box on the floor 0.04 m to the right of the lower one, 0.06 m to the right of the upper one.
+  // The lower box, supported by nothing, is a prism from the floor and meets the low box; the
+  // upper one is a prism from its own foot at 0.40 m, above the low box's top.
+  scene.AddSegment(FacePoints({1.0f, -0.12f, 0.0f}, {1.6f, 0.12f, 0.40f}, Face::kTop));
+  scene.AddSegment(FacePoints({1.2f, -0.1f, 0.40f}, {1.5f, 0.1f, 0.60f}, Face::kFront));
+  scene.AddSegment(FacePoints({1.2f, -0.1f, 0.40f}, {1.5f, 0.1f, 0.60f}, Face::kTop));
+  scene.AddSegment(FacePoints({1.2f, -0.45f, 0.0f}, {1.5f, -0.16f, 0.30f}, Face::kTop));
+  const affmap_segmented_view view = scene.Abi();
+  const ViewHypotheses h = RuleHypotheses(view);
+  ASSERT_EQ(h.segment_object[1], h.segment_object[2]) << "the upper box's faces are one object";
+  ASSERT_NE(h.segment_object[0], h.segment_object[1]);
+  ASSERT_NE(h.segment_object[3], h.segment_object[0]);
+  const ObjectHypothesis& lower = h.objects[h.segment_object[0]];
+  const ObjectHypothesis& upper = h.objects[h.segment_object[1]];
+  ASSERT_EQ(lower.num_supporters, 0);
+  ASSERT_EQ(upper.num_supporters, 1);
+  EXPECT_GT(lower.prism_hits[3], 0);
+  EXPECT_NEAR(lower.prism_free_m[3], 0.04f, 0.011f);
+  EXPECT_EQ(upper.prism_hits[3], 0) << "the low box is under the upper box's prism";
+  EXPECT_GT(upper.prism_free_m[3], ProfileLimits{}.block_clearance_m);
+}
+
 /// The side of an upright cylinder that faces the robot (the -x half), every 0.01 m in height.
 std::vector<Eigen::Vector3f> CylinderFront(const Eigen::Vector2f& centre, float radius_m,
                                            float bottom_m, float top_m) {
