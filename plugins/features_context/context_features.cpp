@@ -8,7 +8,9 @@
 // axis); object_on_floor (z_min under 0.05); object_supporters, object_load (counts);
 // lift_log_hits (cells of other objects over the object's points within lift_clearance);
 // push_log_hits_<dir>, push_free_<dir> (free travel to the nearest blocker, measured between
-// voxel means; clearance + voxel when free), push_log_hits_above_<dir>, and prism_log_hits_<dir>,
+// voxel means; clearance + voxel when free), push_log_hits_above_<dir>, slab_log_hits_<dir> (a
+// horizontal surface of a blocker at most 0.04 m over the moved points: a table top is a slab
+// whose edge meets a chair back under its visible surface), and prism_log_hits_<dir>,
 // prism_free_<dir> (the same push with the object taken as a solid prism: its outline from above,
 // from the floor when nothing supports it, up to its top) for front, left, back, right;
 // part_min_width, part_log_thin; and rule_<label>: the spec's six rules applied to this evidence
@@ -55,6 +57,7 @@ class ContextFeatures {
     for (const char* d : kDirectionNames) names_.push_back(std::string("push_log_hits_") + d);
     for (const char* d : kDirectionNames) names_.push_back(std::string("push_free_") + d);
     for (const char* d : kDirectionNames) names_.push_back(std::string("push_log_hits_above_") + d);
+    for (const char* d : kDirectionNames) names_.push_back(std::string("slab_log_hits_") + d);
     for (const char* d : kDirectionNames) names_.push_back(std::string("prism_log_hits_") + d);
     for (const char* d : kDirectionNames) names_.push_back(std::string("prism_free_") + d);
     names_.push_back("part_min_width");
@@ -96,6 +99,7 @@ class ContextFeatures {
     for (int d = 0; d < 4; ++d) values.push_back(o.push_free_m[d]);
     for (int d = 0; d < 4; ++d)
       values.push_back(std::log1p(static_cast<float>(o.push_hits_above[d])));
+    for (int d = 0; d < 4; ++d) values.push_back(std::log1p(static_cast<float>(o.slab_hits[d])));
     for (int d = 0; d < 4; ++d) values.push_back(std::log1p(static_cast<float>(o.prism_hits[d])));
     for (int d = 0; d < 4; ++d) values.push_back(o.prism_free_m[d]);
     values.push_back(o.min_part_width_m);

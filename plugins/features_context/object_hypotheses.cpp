@@ -1,9 +1,11 @@
 #include "object_hypotheses.h"
 
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <numeric>
 #include <set>
@@ -472,16 +474,63 @@ class HypothesisBuilder {
     }
     supporters_.assign(out_.objects.size(), {});
     load_.assign(out_.objects.size(), {});
+    const std::vector<Eigen::AlignedBox3f> extents = ObjectExtents();
+    // Per upper object: the area its contacts share with it from above, and what they are on.
+    std::map<int, std::pair<float, std::set<int>>> contacts;
     for (auto [lower, upper] : support) {
       const int lo = out_.segment_object[lower], up = out_.segment_object[upper];
-      if (lo == up) continue;
-      supporters_[up].insert(lo);
-      load_[lo].insert(up);
+      if (lo == up || !RestsAtTop(stats_[lower], extents[up])) continue;
+      auto& [area_m2, lowers] = contacts[up];
+      area_m2 += OverlapAreaXy(stats_[lower].min, stats_[lower].max, extents[up]);
+      lowers.insert(lo);
+    }
+    for (const auto& [up, carried] : contacts) {
+      const Eigen::AlignedBox3f& upper = extents[up];
+      const float own_m2 = OverlapAreaXy(upper.min(), upper.max(), upper);
+      if (carried.first < config_.min_carried_share * own_m2) continue;
+      for (int lo : carried.second) {
+        supporters_[up].insert(lo);
+        load_[lo].insert(up);
+      }
     }
     for (size_t o = 0; o < out_.objects.size(); ++o) {
       out_.objects[o].num_supporters = static_cast<int>(supporters_[o].size());
       out_.objects[o].num_load = static_cast<int>(load_[o].size());
     }
+  }
+
+  /// Each object's bounding box (base frame, metres).
+  std::vector<Eigen::AlignedBox3f> ObjectExtents() const {
+    std::vector<Eigen::AlignedBox3f> extents(out_.objects.size());
+    for (size_t o = 0; o < out_.objects.size(); ++o) {
+      for (uint32_t s : out_.objects[o].segments) {
+        extents[o].extend(stats_[s].min);
+        extents[o].extend(stats_[s].max);
+      }
+    }
+    return extents;
+  }
+
+  /// True when an object of this extent may rest on a lower segment as the spec has it: its
+  /// lowest point is at the segment's top (within stack_tolerance_m and support_tolerance_m),
+  /// not below it (a table standing on its legs over a box under its top).
+  bool RestsAtTop(const SegmentStats& lower, const Eigen::AlignedBox3f& upper_extent) const {
+    const float tolerance_m = config_.stack_tolerance_m + limits_.support_tolerance_m;
+    return upper_extent.min().z() >= lower.max.z() - tolerance_m;
+  }
+
+  /// The area (m^2) seen from above that the box [min, max] shares with an object's extent, both
+  /// grown by half a voxel on every side (so that a face seen edge-on still has an area). An
+  /// object rests on what it touches only when its contacts' areas sum to min_carried_share of
+  /// its own (all contacts together: a board across two boxes would rest on both): a table top
+  /// split from its legs touches the top bar of a chair tucked under it, but the bar does not
+  /// carry it.
+  float OverlapAreaXy(const Eigen::Vector3f& min, const Eigen::Vector3f& max,
+                      const Eigen::AlignedBox3f& extent) const {
+    const float grow_m = 0.5f * config_.voxel_m;
+    const Eigen::Vector2f low = min.head<2>().cwiseMax(extent.min().head<2>()).array() - grow_m;
+    const Eigen::Vector2f high = max.head<2>().cwiseMin(extent.max().head<2>()).array() + grow_m;
+    return (high - low).cwiseMax(0.f).prod();
   }
 
   /// Each object's cells (once per cell, in key order), the points of its footprint (a cell's
@@ -550,6 +599,36 @@ class HypothesisBuilder {
       const auto entries = grid_.items(runs[r]);
       count += std::any_of(entries.begin(), entries.end(),
                            [&](const CellEntry& e) { return MayBlock(o, e.segment, true); });
+    }
+    return count;
+  }
+
+  /// The highest point (metres) of object o's entries among a cell's entries.
+  float OwnTopInCell(int o, std::span<const CellEntry> entries) const {
+    float top_m = -INFINITY;
+    for (const CellEntry& e : entries) {
+      if (out_.segment_object[e.segment] == o) top_m = std::max(top_m, e.mean.z());
+    }
+    return top_m;
+  }
+
+  /// How many cells of the column of `cell`, in the layers a slab of slab_thickness_m reaches
+  /// down from, hold a horizontal surface of a segment that may block object o whose point lies
+  /// at most slab_thickness_m over own_top_m: a table top seen from above is a slab, and the
+  /// chair back just under its visible surface meets its edge.
+  int SlabCellsAbove(int o, const Eigen::Vector3i& cell, float own_top_m) const {
+    const int layers = static_cast<int>(std::ceil(config_.slab_thickness_m / config_.voxel_m));
+    int count = 0;
+    const auto runs = grid_.runs();
+    for (uint32_t r : grid_.ColumnFrom(cell + Eigen::Vector3i(0, 0, 1))) {
+      const Eigen::Vector3i occupied = VoxelOfKey(runs[r].key);
+      if (occupied.z() - cell.z() > layers) break;
+      const auto entries = grid_.items(runs[r]);
+      count += std::any_of(entries.begin(), entries.end(), [&](const CellEntry& e) {
+        const float rise_m = e.mean.z() - own_top_m;
+        return rise_m > 0.f && rise_m <= config_.slab_thickness_m &&
+               stats_[e.segment].horizontal() && MayBlock(o, e.segment, false);
+      });
     }
     return count;
   }
@@ -623,7 +702,7 @@ class HypothesisBuilder {
     for (int d = 0; d < 4; ++d) {
       const Eigen::Vector2f u(kDirections[d][0], kDirections[d][1]);
       float first_hit_m = limits_.block_clearance_m + config_.voxel_m;
-      int hits = 0, hits_above = 0;
+      int hits = 0, hits_above = 0, slab_hits = 0;
       const int axis = kDirections[d][0] != 0 ? 0 : 1;
       const int sign = kDirections[d][axis];
       for (uint32_t r : object_cells_[o]) {
@@ -637,6 +716,12 @@ class HypothesisBuilder {
             first_hit_m = std::min(first_hit_m, std::max(gap_m, 0.f));
           }
         });
+        const float own_top_m = OwnTopInCell(o, grid_.items(runs[r]));
+        for (int k = 1; k <= steps; ++k) {
+          const Eigen::Vector3i moved =
+              cell + Eigen::Vector3i(k * kDirections[d][0], k * kDirections[d][1], 0);
+          slab_hits += SlabCellsAbove(o, moved, own_top_m);
+        }
         if (cell.z() < top_cell - 1) continue;
         for (int k = 1; k <= steps; ++k) {
           const Eigen::Vector3i moved =
@@ -646,6 +731,7 @@ class HypothesisBuilder {
       }
       object.push_hits[d] = hits;
       object.push_hits_above[d] = hits_above;
+      object.slab_hits[d] = slab_hits;
       object.push_free_m[d] = first_hit_m;
     }
   }

@@ -45,6 +45,10 @@ struct HypothesisConfig {
   float surface_step_m = 0.015f;  ///< horizontal surfaces further apart in height are stacked
   float footprint_trim_fraction = 0.03f;  ///< share of cells cut at each end of a footprint axis
   float above_search_m = 0.30f;           ///< how far above the top a push sweep also looks
+  /// An object rests on what it touches only when the segments under it cover this share of its
+  /// extent from above, all contacts together.
+  float min_carried_share = 0.2f;
+  float slab_thickness_m = 0.04f;  ///< a horizontal surface is a slab this thick below its points
   int threads = 2;                        ///< threads measuring the objects' evidence
   /// The learned grouping's model (average linkage on its pair probabilities over the rules'
   /// grouping); nullptr groups by the rules alone.
@@ -65,6 +69,8 @@ struct ObjectHypothesis {
   std::array<int, 4> push_hits{};      ///< front, left, back, right (base frame)
   std::array<float, 4> push_free_m{};  ///< free travel to the nearest blocker, or clearance + voxel
   std::array<int, 4> push_hits_above{};  ///< the same sweep extended upwards (occlusion)
+  std::array<int, 4> slab_hits{};        ///< cells of blockers' horizontal surfaces at most
+                                         ///< slab_thickness_m over the moved cells' points
   std::array<int, 4> prism_hits{};  ///< front, left, back, right: blocker segments' cell entries
                                     ///< met by the object as a solid prism
   std::array<float, 4> prism_free_m{};   ///< that prism's free travel, or clearance + voxel

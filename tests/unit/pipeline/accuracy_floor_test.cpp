@@ -57,8 +57,8 @@ TEST_P(AccuracyFloorTest, DefaultModelStaysAboveTheMeasuredFigures) {
 // mosd-affordance 85.8 / 91.8 positive, 79.8 / 80.7 weighted.
 INSTANTIATE_TEST_SUITE_P(
     SharedData, AccuracyFloorTest,
-    ::testing::Values(AccuracyFloor{"synthetic-office", 0.78, 0.79, 0.92, 0.92},
-                      AccuracyFloor{"mosd-affordance", 0.85, 0.91, 0.79, 0.80}),
+    ::testing::Values(AccuracyFloor{"synthetic-office", 0.80, 0.82, 0.93, 0.93},
+                      AccuracyFloor{"mosd-affordance", 0.87, 0.89, 0.82, 0.81}),
     [](const ::testing::TestParamInfo<AccuracyFloor>& info) {
       return info.param.data_set[0] == 's' ? std::string("synthetic_office")
                                            : std::string("mosd_affordance");

@@ -168,6 +168,47 @@ TEST(ObjectEvidenceTest, ASupportedObjectsPrismStartsAtItsLowestPointNotTheFloor
   EXPECT_GT(upper.prism_free_m[3], ProfileLimits{}.block_clearance_m);
 }
 
+TEST(ObjectEvidenceTest, ATableTopOverAChairsTopBarIsNoLoadAndItsEdgeBlocksThePush) {
+  HandBuiltView scene = HeadView();
+  // The top bar of a chair back tucked at a table (3 cm wide, its top at 0.715 m) and, 1 cm
+  // beyond it, a table top whose visible surface is 0.02 m higher (the next 2 cm layer) and
+  // whose legs the view does not show. The rules see the top stacked on the bar, but the bar
+  // carries nothing: with half-voxel margins the two share 0.8 % of the top's area from above,
+  // under the 20 % an object needs to rest. So the top is no load of the chair's and may block
+  // it. Pushed forward, the bar meets the top's edge: a slab reaching 0.04 m under its visible
+  // surface; the rows of the bar's own layer meet nothing.
+  scene.AddSegment(FacePoints({0.95f, -0.23f, 0.715f}, {0.98f, 0.23f, 0.715f}, Face::kTop));
+  scene.AddSegment(FacePoints({0.99f, -0.285f, 0.735f}, {1.99f, 0.285f, 0.735f}, Face::kTop));
+  const affmap_segmented_view view = scene.Abi();
+  const ViewHypotheses h = RuleHypotheses(view);
+  ASSERT_NE(h.segment_object[0], h.segment_object[1]);
+  const ObjectHypothesis& bar = h.objects[h.segment_object[0]];
+  const ObjectHypothesis& top = h.objects[h.segment_object[1]];
+  EXPECT_EQ(bar.num_load, 0);
+  EXPECT_EQ(top.num_supporters, 0);
+  EXPECT_EQ(bar.push_hits[0], 0) << "no cell of the top shares the bar's layer";
+  EXPECT_GT(bar.slab_hits[0], 0) << "the top's slab reaches down to the bar";
+  EXPECT_EQ(bar.slab_hits[2], 0) << "pushed back, the bar leaves the top";
+}
+
+TEST(ObjectEvidenceTest, ATableOnItsLegsDoesNotRestOnTheBoxUnderItsTop) {
+  HandBuiltView scene = HeadView();
+  // The top of a box under a table top, 0.02 m under the top's surface and under 29 % of the
+  // table's extent from above (the rules see the table top stacked on it); the table's leg,
+  // beside the box, reaches the floor. The table's lowest point is the leg's foot, far under the
+  // box's top, so the table rests on the floor, not on the box, and is no load of the box's.
+  scene.AddSegment(FacePoints({1.0f, -0.2f, 0.70f}, {1.4f, 0.2f, 0.70f}, Face::kTop));
+  scene.AddSegment(FacePoints({0.9f, -0.35f, 0.72f}, {1.7f, 0.35f, 0.72f}, Face::kTop));
+  scene.AddSegment(FacePoints({1.62f, 0.28f, 0.0f}, {1.62f, 0.32f, 0.71f}, Face::kFront));
+  const affmap_segmented_view view = scene.Abi();
+  const ViewHypotheses h = RuleHypotheses(view);
+  ASSERT_EQ(h.segment_object[1], h.segment_object[2]) << "the leg is the top's";
+  ASSERT_NE(h.segment_object[0], h.segment_object[1]);
+  EXPECT_EQ(h.objects[h.segment_object[1]].num_supporters, 0);
+  EXPECT_EQ(h.objects[h.segment_object[0]].num_load, 0);
+  EXPECT_GT(h.objects[h.segment_object[0]].lift_hits, 0) << "the top over the box blocks its lift";
+}
+
 /// The side of an upright cylinder that faces the robot (the -x half), every 0.01 m in height.
 std::vector<Eigen::Vector3f> CylinderFront(const Eigen::Vector2f& centre, float radius_m,
                                            float bottom_m, float top_m) {
