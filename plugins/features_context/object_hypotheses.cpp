@@ -307,6 +307,74 @@ Footprint MinimalRectangle(const std::vector<Eigen::Vector2f>& points, float tri
   return best;
 }
 
+/// Which layers of each column hold a point of a horizontal movable segment, and whose they
+/// are: a dense map over the occupied cells' extent from above, one bit per layer for 128 layers
+/// from the lowest and the one object owning them all (or none when several do), so that the
+/// slab search looks a column up only where another object's slab may be.
+class SurfaceLayers {
+ public:
+  /// Marks the cells of the grid holding an entry of a segment is_surface accepts, each owned by
+  /// the object object_of(segment) names.
+  template <typename IsSurface, typename ObjectOf>
+  void Build(const OccupancyGrid& grid, IsSurface&& is_surface, ObjectOf&& object_of) {
+    const auto runs = grid.runs();
+    if (runs.empty()) return;
+    Eigen::Vector3i low = Eigen::Vector3i::Constant(INT_MAX), high = -low;
+    for (const auto& run : runs) {
+      const Eigen::Vector3i cell = VoxelOfKey(run.key);
+      low = low.cwiseMin(cell), high = high.cwiseMax(cell);
+    }
+    origin_ = low;
+    width_ = high.x() - low.x() + 1, depth_ = high.y() - low.y() + 1;
+    masks_.assign(static_cast<size_t>(width_) * depth_, {0, 0});
+    owners_.assign(masks_.size(), kNoOwner);
+    for (const auto& run : runs) {
+      const Eigen::Vector3i cell = VoxelOfKey(run.key) - origin_;
+      const size_t column = Column(cell.x(), cell.y());
+      bool surface = false;
+      for (const CellEntry& e : grid.items(run)) {
+        if (!is_surface(e.segment)) continue;
+        surface = true;
+        const int object = object_of(e.segment);
+        owners_[column] = owners_[column] == kNoOwner || owners_[column] == object ? object
+                                                                                    : kShared;
+      }
+      if (!surface) continue;
+      if (cell.z() >= kLayers) {
+        overflow_ = true;
+        continue;
+      }
+      masks_[column][cell.z() / 64] |= uint64_t{1} << (cell.z() % 64);
+    }
+  }
+
+  /// False only when no cell of column (x, y) from layer z_low to z_high holds a surface of an
+  /// object other than `object`.
+  bool MayHold(int x, int y, int z_low, int z_high, int object) const {
+    x -= origin_.x(), y -= origin_.y(), z_low -= origin_.z(), z_high -= origin_.z();
+    if (x < 0 || y < 0 || x >= width_ || y >= depth_) return false;  // nothing occupied there
+    const int owner = owners_[Column(x, y)];
+    if (owner == kNoOwner || owner == object) return false;  // no surface, or only its own
+    if (z_high >= kLayers) return overflow_ || z_low < kLayers;
+    const auto& mask = masks_[Column(x, y)];
+    for (int z = std::max(z_low, 0); z <= z_high; ++z) {
+      if (mask[z / 64] >> (z % 64) & 1) return true;
+    }
+    return false;
+  }
+
+ private:
+  static constexpr int kLayers = 128;
+  static constexpr int kNoOwner = -1, kShared = -2;
+  size_t Column(int x, int y) const { return static_cast<size_t>(y) * width_ + x; }
+
+  Eigen::Vector3i origin_ = Eigen::Vector3i::Zero();
+  int width_ = 0, depth_ = 0;
+  std::vector<std::array<uint64_t, 2>> masks_;
+  std::vector<int> owners_;  ///< per column: the surfaces' one object, kNoOwner or kShared
+  bool overflow_ = false;  ///< a surface lies above the 128 layers
+};
+
 class HypothesisBuilder {
  public:
   HypothesisBuilder(const affmap_segmented_view& view, const std::vector<SegmentStats>& stats,
@@ -346,6 +414,9 @@ class HypothesisBuilder {
     GroupSegments();
     CollectCells();
     CollectOutlines();
+surface_layers_.Build(
+        grid_, [this](uint32_t s) { return Movable(s) && stats_[s].horizontal(); },
+        [this](uint32_t s) { return out_.segment_object[s]; });
     // Largest objects first, so that the threads finish together instead of one taking the
     // floor or a table at the end while the others wait.
     std::vector<int> by_size(out_.objects.size());
@@ -618,6 +689,7 @@ class HypothesisBuilder {
   /// chair back just under its visible surface meets its edge.
   int SlabCellsAbove(int o, const Eigen::Vector3i& cell, float own_top_m) const {
     const int layers = static_cast<int>(std::ceil(config_.slab_thickness_m / config_.voxel_m));
+    if (!surface_layers_.MayHold(cell.x(), cell.y(), cell.z() + 1, cell.z() + layers, o)) return 0;
     int count = 0;
     const auto runs = grid_.runs();
     for (uint32_t r : grid_.ColumnFrom(cell + Eigen::Vector3i(0, 0, 1))) {
@@ -874,6 +946,7 @@ class HypothesisBuilder {
   const affmap_segmented_view& view_;  ///< outlives the builder (BuildHypotheses' argument)
   ViewHypotheses out_;
   std::vector<std::set<int>> supporters_, load_;
+  SurfaceLayers surface_layers_;  ///< where horizontal movable surfaces lie, for the slab search
   std::vector<std::vector<uint32_t>> object_cells_;  ///< run indices of each object's cells
   std::vector<std::vector<Eigen::Vector2f>> footprint_points_;
   std::vector<std::vector<Eigen::Vector2f>> outlines_;  ///< per segment, empty unless movable
