@@ -336,8 +336,8 @@ class SurfaceLayers {
         if (!is_surface(e.segment)) continue;
         surface = true;
         const int object = object_of(e.segment);
-        owners_[column] = owners_[column] == kNoOwner || owners_[column] == object ? object
-                                                                                    : kShared;
+        owners_[column] =
+            owners_[column] == kNoOwner || owners_[column] == object ? object : kShared;
       }
       if (!surface) continue;
       if (cell.z() >= kLayers) {
@@ -372,7 +372,7 @@ class SurfaceLayers {
   int width_ = 0, depth_ = 0;
   std::vector<std::array<uint64_t, 2>> masks_;
   std::vector<int> owners_;  ///< per column: the surfaces' one object, kNoOwner or kShared
-  bool overflow_ = false;  ///< a surface lies above the 128 layers
+  bool overflow_ = false;    ///< a surface lies above the 128 layers
 };
 
 class HypothesisBuilder {
@@ -414,7 +414,7 @@ class HypothesisBuilder {
     GroupSegments();
     CollectCells();
     CollectOutlines();
-surface_layers_.Build(
+    surface_layers_.Build(
         grid_, [this](uint32_t s) { return Movable(s) && stats_[s].horizontal(); },
         [this](uint32_t s) { return out_.segment_object[s]; });
     // Largest objects first, so that the threads finish together instead of one taking the
