@@ -314,32 +314,41 @@ Footprint MinimalRectangle(const std::vector<Eigen::Vector2f>& points, float tri
 class SurfaceLayers {
  public:
   /// Marks the cells of the grid holding an entry of a segment is_surface accepts, each owned by
-  /// the object object_of(segment) names.
+  /// the object object_of(segment) names. The map spans the surfaces' extent only; beyond
+  /// kMaxColumns columns (stray far points) it is not built and MayHold always says yes.
   template <typename IsSurface, typename ObjectOf>
   void Build(const OccupancyGrid& grid, IsSurface&& is_surface, ObjectOf&& object_of) {
     const auto runs = grid.runs();
-    if (runs.empty()) return;
+    std::vector<uint32_t> surface_runs;
     Eigen::Vector3i low = Eigen::Vector3i::Constant(INT_MAX), high = -low;
-    for (const auto& run : runs) {
-      const Eigen::Vector3i cell = VoxelOfKey(run.key);
+    for (uint32_t r = 0; r < runs.size(); ++r) {
+      const auto entries = grid.items(runs[r]);
+      if (std::none_of(entries.begin(), entries.end(),
+                       [&](const CellEntry& e) { return is_surface(e.segment); })) {
+        continue;
+      }
+      surface_runs.push_back(r);
+      const Eigen::Vector3i cell = VoxelOfKey(runs[r].key);
       low = low.cwiseMin(cell), high = high.cwiseMax(cell);
     }
+    if (surface_runs.empty()) return;  // width_ 0: no column holds a surface
     origin_ = low;
     width_ = high.x() - low.x() + 1, depth_ = high.y() - low.y() + 1;
+    if (static_cast<size_t>(width_) * depth_ > kMaxColumns) {
+      unbounded_ = true;
+      return;
+    }
     masks_.assign(static_cast<size_t>(width_) * depth_, {0, 0});
     owners_.assign(masks_.size(), kNoOwner);
-    for (const auto& run : runs) {
-      const Eigen::Vector3i cell = VoxelOfKey(run.key) - origin_;
+    for (uint32_t r : surface_runs) {
+      const Eigen::Vector3i cell = VoxelOfKey(runs[r].key) - origin_;
       const size_t column = Column(cell.x(), cell.y());
-      bool surface = false;
-      for (const CellEntry& e : grid.items(run)) {
+      for (const CellEntry& e : grid.items(runs[r])) {
         if (!is_surface(e.segment)) continue;
-        surface = true;
         const int object = object_of(e.segment);
         owners_[column] =
             owners_[column] == kNoOwner || owners_[column] == object ? object : kShared;
       }
-      if (!surface) continue;
       if (cell.z() >= kLayers) {
         overflow_ = true;
         continue;
@@ -351,8 +360,9 @@ class SurfaceLayers {
   /// False only when no cell of column (x, y) from layer z_low to z_high holds a surface of an
   /// object other than `object`.
   bool MayHold(int x, int y, int z_low, int z_high, int object) const {
+    if (unbounded_) return true;
     x -= origin_.x(), y -= origin_.y(), z_low -= origin_.z(), z_high -= origin_.z();
-    if (x < 0 || y < 0 || x >= width_ || y >= depth_) return false;  // nothing occupied there
+    if (x < 0 || y < 0 || x >= width_ || y >= depth_) return false;  // no surface there
     const int owner = owners_[Column(x, y)];
     if (owner == kNoOwner || owner == object) return false;  // no surface, or only its own
     if (z_high >= kLayers) return overflow_ || z_low < kLayers;
@@ -365,6 +375,7 @@ class SurfaceLayers {
 
  private:
   static constexpr int kLayers = 128;
+  static constexpr size_t kMaxColumns = size_t{1} << 21;  ///< 40 MB; 29 x 29 m of 2 cm cells
   static constexpr int kNoOwner = -1, kShared = -2;
   size_t Column(int x, int y) const { return static_cast<size_t>(y) * width_ + x; }
 
@@ -373,6 +384,7 @@ class SurfaceLayers {
   std::vector<std::array<uint64_t, 2>> masks_;
   std::vector<int> owners_;  ///< per column: the surfaces' one object, kNoOwner or kShared
   bool overflow_ = false;    ///< a surface lies above the 128 layers
+  bool unbounded_ = false;   ///< the surfaces spread over more than kMaxColumns: no map
 };
 
 class HypothesisBuilder {
