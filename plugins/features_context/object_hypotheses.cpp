@@ -14,11 +14,11 @@
 #include <unordered_map>
 
 #include "grouping_model.h"
+#include "occupancy_grid.h"
 #include "sdk/parallel.h"
 #include "segment_outline.h"
 #include "segment_pairs.h"
 #include "segment_relations.h"
-#include "voxel_index.h"
 
 namespace affmap::plugins {
 namespace {
@@ -47,222 +47,6 @@ struct UnionFind {
   }
   void Join(int a, int b) { parent[Find(a)] = Find(b); }
 };
-
-/// One segment's presence in a voxel: the segment and the mean of its points there.
-struct CellEntry {
-  uint32_t segment = 0;
-  Eigen::Vector3f mean;
-};
-
-/// Keys every voxel of a segment (VoxeliseSegments makes one per segment and cell).
-std::vector<std::pair<int64_t, CellEntry>> KeyedEntries(const std::vector<SegmentVoxel>& voxels) {
-  std::vector<std::pair<int64_t, CellEntry>> keyed;
-  keyed.reserve(voxels.size());
-  for (const SegmentVoxel& v : voxels) {
-    keyed.push_back({VoxelKey(v.cell.x(), v.cell.y(), v.cell.z()), {v.segment, v.mean}});
-  }
-  return keyed;
-}
-
-/// The key of a cell's vertical column: its VoxelKey without the z bits.
-int64_t ColumnKey(int64_t voxel_key) { return voxel_key & ~((int64_t{1} << 21) - 1); }
-
-/// The occupied cells along the rows of one horizontal axis (0: x, 1: y): run indices ordered
-/// by the cell's other two coordinates, then along the axis, so that a cell's nearest occupied
-/// neighbours along the axis lie next to it in `order`.
-struct AxisRows {
-  std::vector<uint32_t> order;     ///< run indices, row by row, along the axis
-  std::vector<uint32_t> position;  ///< per run index, its place in order
-  std::vector<int64_t> row_key;    ///< per place in order, the row (the other two coordinates)
-};
-
-/// Builds the rows of `axis` over the cells of the runs: the cells keyed with the axis's
-/// coordinate in the low bits, sorted by those keys.
-AxisRows BuildAxisRows(std::span<const Eigen::Vector3i> cells, int axis) {
-  const int other = axis == 0 ? 1 : 0;
-  std::vector<std::pair<int64_t, uint32_t>> keyed(cells.size());
-  for (size_t r = 0; r < cells.size(); ++r) {
-    const Eigen::Vector3i& c = cells[r];
-    keyed[r] = {VoxelKey(c[other], c.z(), c[axis]), static_cast<uint32_t>(r)};
-  }
-  StableSortByVoxelKey(keyed);
-  AxisRows rows;
-  rows.order.resize(cells.size());
-  rows.position.resize(cells.size());
-  rows.row_key.resize(cells.size());
-  for (size_t i = 0; i < keyed.size(); ++i) {
-    rows.order[i] = keyed[i].second;
-    rows.position[keyed[i].second] = static_cast<uint32_t>(i);
-    rows.row_key[i] = keyed[i].first >> 21;  // the other two coordinates
-  }
-  return rows;
-}
-
-/// The cells of the runs, in run order.
-std::vector<Eigen::Vector3i> RunCells(const VoxelIndex<CellEntry>& cells) {
-  std::vector<Eigen::Vector3i> cell_of_run;
-  cell_of_run.reserve(cells.runs().size());
-  for (const auto& run : cells.runs()) cell_of_run.push_back(VoxelOfKey(run.key));
-  return cell_of_run;
-}
-
-/// Which segments occupy each voxel, and where their points lie in it; the occupied cells of
-/// each vertical column, bottom up; and those of each row along x and along y.
-class OccupancyGrid {
- public:
-  explicit OccupancyGrid(const std::vector<SegmentVoxel>& voxels)
-      : cells_(KeyedEntries(voxels)), columns_(KeyedColumns(cells_)) {
-    const std::vector<Eigen::Vector3i> cells = RunCells(cells_);
-    for (int axis = 0; axis < 2; ++axis) rows_[axis] = BuildAxisRows(cells, axis);
-  }
-  /// Every occupied cell's run of entries, in increasing key order.
-  auto runs() const { return cells_.runs(); }
-  /// A run's entries.
-  std::span<const CellEntry> items(const VoxelIndex<CellEntry>::Run& run) const {
-    return cells_.items(run);
-  }
-  /// The indices into runs() of the occupied cells of c's column from c's height up, by
-  /// increasing z.
-  std::span<const uint32_t> ColumnFrom(const Eigen::Vector3i& c) const {
-    const int64_t key = VoxelKey(c.x(), c.y(), c.z());
-    const std::span<const uint32_t> column = columns_.Find(ColumnKey(key));
-    const auto runs = cells_.runs();
-    const auto first = std::lower_bound(column.begin(), column.end(), key,
-                                        [&](uint32_t r, int64_t k) { return runs[r].key < k; });
-    return column.subspan(static_cast<size_t>(first - column.begin()));
-  }
-  /// Calls visit(run index) for each occupied cell of run r's row along `axis` (0: x,
-  /// 1: y) that lies 1 to max_steps cells from it in the direction `sign` (+1 or -1), nearest
-  /// first.
-  template <typename Visit>
-  void ForEachAlongRow(uint32_t r, int axis, int sign, int max_steps, Visit&& visit) const {
-    const AxisRows& rows = rows_[axis];
-    const auto runs = cells_.runs();
-    const int64_t row = rows.row_key[rows.position[r]];
-    const int from = VoxelOfKey(runs[r].key)[axis];
-    const auto last = static_cast<ptrdiff_t>(rows.order.size()) - 1;
-    for (ptrdiff_t i = static_cast<ptrdiff_t>(rows.position[r]) + sign; i >= 0 && i <= last;
-         i += sign) {
-      if (rows.row_key[i] != row) return;
-      const int steps = (VoxelOfKey(runs[rows.order[i]].key)[axis] - from) * sign;
-      if (steps > max_steps) return;
-      visit(rows.order[i]);
-    }
-  }
-
- private:
-  static std::vector<std::pair<int64_t, uint32_t>> KeyedColumns(
-      const VoxelIndex<CellEntry>& cells) {
-    std::vector<std::pair<int64_t, uint32_t>> keyed;
-    keyed.reserve(cells.runs().size());
-    for (size_t r = 0; r < cells.runs().size(); ++r) {
-      keyed.emplace_back(ColumnKey(cells.runs()[r].key), static_cast<uint32_t>(r));
-    }
-    return keyed;
-  }
-
-  VoxelIndex<CellEntry> cells_;
-  VoxelIndex<uint32_t> columns_;
-  std::array<AxisRows, 2> rows_;
-};
-
-/// Distinct pairs (a, b), a < b, of segments. Tens of thousands of adjacent cell pairs repeat a
-/// few hundred segment pairs: up to kDenseLimit segments a bit per pair drops the repeats as they
-/// come; beyond, they are sorted out at the end.
-class SegmentPairSet {
- public:
-  explicit SegmentPairSet(size_t num_segments)
-      : num_segments_(num_segments), dense_(num_segments <= kDenseLimit) {
-    if (dense_) seen_.assign((num_segments * num_segments + 63) / 64, 0);
-  }
-  /// Adds the pair of two different segments, in either order.
-  void Add(uint32_t a, uint32_t b) {
-    if (a > b) std::swap(a, b);
-    if (dense_) {
-      const size_t bit = size_t{a} * num_segments_ + b;
-      const uint64_t mask = uint64_t{1} << (bit & 63);
-      if (seen_[bit >> 6] & mask) return;
-      seen_[bit >> 6] |= mask;
-    }
-    pairs_.emplace_back(a, b);
-  }
-  /// The distinct pairs, sorted.
-  std::vector<std::pair<uint32_t, uint32_t>> TakeSorted() {
-    std::sort(pairs_.begin(), pairs_.end());
-    pairs_.erase(std::unique(pairs_.begin(), pairs_.end()), pairs_.end());
-    return std::move(pairs_);
-  }
-
- private:
-  static constexpr size_t kDenseLimit = 4096;  ///< 2 MB of bits
-  size_t num_segments_;
-  bool dense_;
-  std::vector<uint64_t> seen_;
-  std::vector<std::pair<uint32_t, uint32_t>> pairs_;
-};
-
-/// Adds the pairs of segments of the entries of two cells (or of one cell, when same) that
-/// differ.
-void AddSegmentPairs(std::span<const CellEntry> cell, std::span<const CellEntry> other, bool same,
-                     SegmentPairSet& pairs) {
-  if (!same && cell.size() == 1 && other.size() == 1 && cell[0].segment == other[0].segment) {
-    return;  // the common case inside a segment
-  }
-  for (size_t i = 0; i < cell.size(); ++i) {
-    for (size_t j = same ? i + 1 : 0; j < other.size(); ++j) {
-      if (cell[i].segment != other[j].segment) pairs.Add(cell[i].segment, other[j].segment);
-    }
-  }
-}
-
-/// For sorted keys and an offset, the index of the first key >= keys[i] + offset, per i. A merge
-/// whose steps do not branch on the data, whose comparisons are as unpredictable as the geometry.
-void LowerBoundsOfShifted(std::span<const int64_t> keys, int64_t offset,
-                          std::vector<uint32_t>& lower) {
-  const size_t n = keys.size();
-  lower.assign(n, static_cast<uint32_t>(n));
-  size_t i = 0, j = 0;
-  while (i < n && j < n) {
-    lower[i] = static_cast<uint32_t>(j);
-    const bool found = ShiftedVoxelKey(keys[i], offset) <= keys[j];
-    i += found;
-    j += !found;
-  }
-}
-
-/// Pairs (a, b), a < b, of the num_segments segments with voxels in the same or adjacent cells,
-/// sorted. Half of
-/// the 26 neighbours of a cell are met from the cell: the one above it, and the three cells at
-/// z - 1 .. z + 1 of the columns (x + 1, y), (x - 1, y + 1), (x, y + 1) and (x + 1, y + 1). A
-/// column's three are consecutive keys, found for every cell by one merge of the sorted keys with
-/// themselves shifted: memory read in order, where a hash lookup per neighbour waits on a miss.
-std::vector<std::pair<uint32_t, uint32_t>> AdjacentPairs(const OccupancyGrid& grid,
-                                                         size_t num_segments) {
-  constexpr int kColumns[4][2] = {{1, 0}, {-1, 1}, {0, 1}, {1, 1}};
-  const auto runs = grid.runs();
-  const size_t n = runs.size();
-  std::vector<int64_t> keys(n);
-  for (size_t r = 0; r < n; ++r) keys[r] = runs[r].key;
-  SegmentPairSet pairs(num_segments);
-  for (size_t r = 0; r < n; ++r) {
-    AddSegmentPairs(grid.items(runs[r]), grid.items(runs[r]), true, pairs);
-    if (r + 1 < n && keys[r + 1] == ShiftedVoxelKey(keys[r], VoxelKeyOffset(0, 0, 1))) {
-      AddSegmentPairs(grid.items(runs[r]), grid.items(runs[r + 1]), false, pairs);
-    }
-  }
-  std::vector<uint32_t> lower;
-  for (const auto& column : kColumns) {
-    const int64_t centre = VoxelKeyOffset(column[0], column[1], 0);
-    LowerBoundsOfShifted(keys, centre - 1, lower);
-    for (size_t r = 0; r < n; ++r) {
-      for (size_t k = lower[r]; k < std::min<size_t>(n, lower[r] + 3); ++k) {
-        if (keys[k] > ShiftedVoxelKey(keys[r], centre + 1)) break;
-        AddSegmentPairs(grid.items(runs[r]), grid.items(runs[k]), false, pairs);
-      }
-    }
-  }
-  return pairs.TakeSorted();
-}
 
 struct Footprint {
   float long_m = 0, short_m = 0;
@@ -307,86 +91,6 @@ Footprint MinimalRectangle(const std::vector<Eigen::Vector2f>& points, float tri
   return best;
 }
 
-/// Which layers of each column hold a point of a horizontal movable segment, and whose they
-/// are: a dense map over the occupied cells' extent from above, one bit per layer for 128 layers
-/// from the lowest and the one object owning them all (or none when several do), so that the
-/// slab search looks a column up only where another object's slab may be.
-class SurfaceLayers {
- public:
-  /// Marks the cells of the grid holding an entry of a segment is_surface accepts, each owned by
-  /// the object object_of(segment) names. The map spans the surfaces' extent only; beyond
-  /// kMaxColumns columns (stray far points) it is not built and MayHold always says yes.
-  template <typename IsSurface, typename ObjectOf>
-  void Build(const OccupancyGrid& grid, IsSurface&& is_surface, ObjectOf&& object_of) {
-    const auto runs = grid.runs();
-    std::vector<uint32_t> surface_runs;
-    Eigen::Vector3i low = Eigen::Vector3i::Constant(INT_MAX), high = -low;
-    for (uint32_t r = 0; r < runs.size(); ++r) {
-      const auto entries = grid.items(runs[r]);
-      if (std::none_of(entries.begin(), entries.end(),
-                       [&](const CellEntry& e) { return is_surface(e.segment); })) {
-        continue;
-      }
-      surface_runs.push_back(r);
-      const Eigen::Vector3i cell = VoxelOfKey(runs[r].key);
-      low = low.cwiseMin(cell), high = high.cwiseMax(cell);
-    }
-    if (surface_runs.empty()) return;  // width_ 0: no column holds a surface
-    origin_ = low;
-    width_ = high.x() - low.x() + 1, depth_ = high.y() - low.y() + 1;
-    if (static_cast<size_t>(width_) * depth_ > kMaxColumns) {
-      unbounded_ = true;
-      return;
-    }
-    masks_.assign(static_cast<size_t>(width_) * depth_, {0, 0});
-    owners_.assign(masks_.size(), kNoOwner);
-    for (uint32_t r : surface_runs) {
-      const Eigen::Vector3i cell = VoxelOfKey(runs[r].key) - origin_;
-      const size_t column = Column(cell.x(), cell.y());
-      for (const CellEntry& e : grid.items(runs[r])) {
-        if (!is_surface(e.segment)) continue;
-        const int object = object_of(e.segment);
-        owners_[column] =
-            owners_[column] == kNoOwner || owners_[column] == object ? object : kShared;
-      }
-      if (cell.z() >= kLayers) {
-        overflow_ = true;
-        continue;
-      }
-      masks_[column][cell.z() / 64] |= uint64_t{1} << (cell.z() % 64);
-    }
-  }
-
-  /// False only when no cell of column (x, y) from layer z_low to z_high holds a surface of an
-  /// object other than `object`.
-  bool MayHold(int x, int y, int z_low, int z_high, int object) const {
-    if (unbounded_) return true;
-    x -= origin_.x(), y -= origin_.y(), z_low -= origin_.z(), z_high -= origin_.z();
-    if (x < 0 || y < 0 || x >= width_ || y >= depth_) return false;  // no surface there
-    const int owner = owners_[Column(x, y)];
-    if (owner == kNoOwner || owner == object) return false;  // no surface, or only its own
-    if (z_high >= kLayers) return overflow_ || z_low < kLayers;
-    const auto& mask = masks_[Column(x, y)];
-    for (int z = std::max(z_low, 0); z <= z_high; ++z) {
-      if (mask[z / 64] >> (z % 64) & 1) return true;
-    }
-    return false;
-  }
-
- private:
-  static constexpr int kLayers = 128;
-  static constexpr size_t kMaxColumns = size_t{1} << 21;  ///< 40 MB; 29 x 29 m of 2 cm cells
-  static constexpr int kNoOwner = -1, kShared = -2;
-  size_t Column(int x, int y) const { return static_cast<size_t>(y) * width_ + x; }
-
-  Eigen::Vector3i origin_ = Eigen::Vector3i::Zero();
-  int width_ = 0, depth_ = 0;
-  std::vector<std::array<uint64_t, 2>> masks_;
-  std::vector<int> owners_;  ///< per column: the surfaces' one object, kNoOwner or kShared
-  bool overflow_ = false;    ///< a surface lies above the 128 layers
-  bool unbounded_ = false;   ///< the surfaces spread over more than kMaxColumns: no map
-};
-
 class HypothesisBuilder {
  public:
   HypothesisBuilder(const affmap_segmented_view& view, const std::vector<SegmentStats>& stats,
@@ -396,7 +100,8 @@ class HypothesisBuilder {
         config_(config),
         voxels_(VoxeliseSegments(view, config.voxel_m)),
         grid_(voxels_),
-        view_(view) {}
+        view_(view),
+        slab_layers_(static_cast<int>(std::ceil(config.slab_thickness_m / config.voxel_m))) {}
 
   /// The learned grouping's training rows: the nearby movable pairs whose segments both have an
   /// object (segment_object_id > 0), and whether it is the same one.
@@ -426,9 +131,11 @@ class HypothesisBuilder {
     GroupSegments();
     CollectCells();
     CollectOutlines();
-    surface_layers_.Build(
-        grid_, [this](uint32_t s) { return Movable(s) && stats_[s].horizontal(); },
-        [this](uint32_t s) { return out_.segment_object[s]; });
+    std::vector<bool> movable_surface(stats_.size());
+    for (uint32_t s = 0; s < stats_.size(); ++s) {
+      movable_surface[s] = Movable(s) && stats_[s].horizontal();
+    }
+    surface_layers_.Build(grid_, movable_surface, out_.segment_object);
     // Largest objects first, so that the threads finish together instead of one taking the
     // floor or a table at the end while the others wait.
     std::vector<int> by_size(out_.objects.size());
@@ -557,7 +264,8 @@ class HypothesisBuilder {
     }
     supporters_.assign(out_.objects.size(), {});
     load_.assign(out_.objects.size(), {});
-    const std::vector<Eigen::AlignedBox3f> extents = ObjectExtents();
+    extents_ = ObjectExtents();
+    const std::vector<Eigen::AlignedBox3f>& extents = extents_;
     // Per upper object: the area its contacts share with it from above, and what they are on.
     std::map<int, std::pair<float, std::set<int>>> contacts;
     for (auto [lower, upper] : support) {
@@ -638,11 +346,7 @@ class HypothesisBuilder {
     for (size_t o = 0; o < out_.objects.size(); ++o) {
       ObjectHypothesis& object = out_.objects[o];
       object.num_cells = static_cast<int>(object_cells_[o].size());
-      object.z_min_m = INFINITY, object.z_max_m = -INFINITY;
-      for (uint32_t s : object.segments) {
-        object.z_min_m = std::min(object.z_min_m, stats_[s].min.z());
-        object.z_max_m = std::max(object.z_max_m, stats_[s].max.z());
-      }
+      object.z_min_m = extents_[o].min().z(), object.z_max_m = extents_[o].max().z();
     }
   }
 
@@ -668,22 +372,38 @@ class HypothesisBuilder {
     return (cell.z() + 0.5f) * config_.voxel_m < config_.ignore_below_z_m;
   }
 
+  /// Calls visit(entries) for each occupied cell of the column of `from` from its layer up to
+  /// layer z_high, bottom up, skipping the ignored floor band when skip_floor_band.
+  template <typename Visit>
+  void ForEachCellInColumn(const Eigen::Vector3i& from, int z_high, bool skip_floor_band,
+                           Visit&& visit) const {
+    const auto runs = grid_.runs();
+    for (uint32_t r : grid_.ColumnFrom(from)) {
+      const Eigen::Vector3i occupied = VoxelOfKey(runs[r].key);
+      if (occupied.z() > z_high) break;
+      if (skip_floor_band && InIgnoredBand(occupied)) continue;
+      visit(grid_.items(runs[r]));
+    }
+  }
+
+  /// How many occupied cells of the column of `from`, from its layer up to layer z_high, hold
+  /// an entry `counts` accepts (the ignored floor band skipped when skip_floor_band).
+  template <typename Counts>
+  int CountCellsInColumn(const Eigen::Vector3i& from, int z_high, bool skip_floor_band,
+                         Counts&& counts) const {
+    int count = 0;
+    ForEachCellInColumn(from, z_high, skip_floor_band, [&](std::span<const CellEntry> entries) {
+      count += std::any_of(entries.begin(), entries.end(), counts);
+    });
+    return count;
+  }
+
   /// How many cells of the column of `cell`, from cell.z() + first_dz to cell.z() + last_dz and
   /// above the ignored floor band, hold a segment that may block object o (walls too). One
   /// lookup of the column, not one per cell: the sweeps over a table top's air are most lookups.
   int BlockingCellsAbove(int o, const Eigen::Vector3i& cell, int first_dz, int last_dz) const {
-    int count = 0;
-    const auto runs = grid_.runs();
-    for (uint32_t r : grid_.ColumnFrom(cell + Eigen::Vector3i(0, 0, first_dz))) {
-      const Eigen::Vector3i occupied = VoxelOfKey(runs[r].key);
-      const int dz = occupied.z() - cell.z();
-      if (dz > last_dz) break;
-      if (InIgnoredBand(occupied)) continue;  // ColumnFrom starts at first_dz
-      const auto entries = grid_.items(runs[r]);
-      count += std::any_of(entries.begin(), entries.end(),
-                           [&](const CellEntry& e) { return MayBlock(o, e.segment, true); });
-    }
-    return count;
+    return CountCellsInColumn(cell + Eigen::Vector3i(0, 0, first_dz), cell.z() + last_dz, true,
+                              [&](const CellEntry& e) { return MayBlock(o, e.segment, true); });
   }
 
   /// The highest point (metres) of object o's entries among a cell's entries.
@@ -700,21 +420,14 @@ class HypothesisBuilder {
   /// at most slab_thickness_m over own_top_m: a table top seen from above is a slab, and the
   /// chair back just under its visible surface meets its edge.
   int SlabCellsAbove(int o, const Eigen::Vector3i& cell, float own_top_m) const {
-    const int layers = static_cast<int>(std::ceil(config_.slab_thickness_m / config_.voxel_m));
-    if (!surface_layers_.MayHold(cell.x(), cell.y(), cell.z() + 1, cell.z() + layers, o)) return 0;
-    int count = 0;
-    const auto runs = grid_.runs();
-    for (uint32_t r : grid_.ColumnFrom(cell + Eigen::Vector3i(0, 0, 1))) {
-      const Eigen::Vector3i occupied = VoxelOfKey(runs[r].key);
-      if (occupied.z() - cell.z() > layers) break;
-      const auto entries = grid_.items(runs[r]);
-      count += std::any_of(entries.begin(), entries.end(), [&](const CellEntry& e) {
-        const float rise_m = e.mean.z() - own_top_m;
-        return rise_m > 0.f && rise_m <= config_.slab_thickness_m &&
-               stats_[e.segment].horizontal() && MayBlock(o, e.segment, false);
-      });
-    }
-    return count;
+    const int z_high = cell.z() + slab_layers_;
+    if (!surface_layers_.MayHold(cell.x(), cell.y(), cell.z() + 1, z_high, o)) return 0;
+    return CountCellsInColumn(
+        cell + Eigen::Vector3i(0, 0, 1), z_high, false, [&](const CellEntry& e) {
+          const float rise_m = e.mean.z() - own_top_m;
+          return rise_m > 0.f && rise_m <= config_.slab_thickness_m &&
+                 stats_[e.segment].horizontal() && MayBlock(o, e.segment, false);
+        });
   }
 
   /// True when the cell `above` (its entries above_entries) holds another object (not a
@@ -783,13 +496,17 @@ class HypothesisBuilder {
     const int above_steps = static_cast<int>(std::lround(config_.above_search_m / config_.voxel_m));
     const int top_cell = static_cast<int>(std::floor(object.z_max_m / config_.voxel_m));
     const auto runs = grid_.runs();
+    std::vector<float> own_top_m;  // per cell of the object, its highest point there (metres)
+    own_top_m.reserve(object_cells_[o].size());
+    for (uint32_t r : object_cells_[o]) own_top_m.push_back(OwnTopInCell(o, grid_.items(runs[r])));
     for (int d = 0; d < 4; ++d) {
       const Eigen::Vector2f u(kDirections[d][0], kDirections[d][1]);
       float first_hit_m = limits_.block_clearance_m + config_.voxel_m;
       int hits = 0, hits_above = 0, slab_hits = 0;
       const int axis = kDirections[d][0] != 0 ? 0 : 1;
       const int sign = kDirections[d][axis];
-      for (uint32_t r : object_cells_[o]) {
+      for (size_t c = 0; c < object_cells_[o].size(); ++c) {
+        const uint32_t r = object_cells_[o][c];
         const Eigen::Vector3i cell = VoxelOfKey(runs[r].key);
         if (InIgnoredBand(cell)) continue;  // and so is every cell of its row
         // The occupied cells 1 .. steps + 1 along u: the cells between hold nothing to meet.
@@ -800,11 +517,10 @@ class HypothesisBuilder {
             first_hit_m = std::min(first_hit_m, std::max(gap_m, 0.f));
           }
         });
-        const float own_top_m = OwnTopInCell(o, grid_.items(runs[r]));
         for (int k = 1; k <= steps; ++k) {
           const Eigen::Vector3i moved =
               cell + Eigen::Vector3i(k * kDirections[d][0], k * kDirections[d][1], 0);
-          slab_hits += SlabCellsAbove(o, moved, own_top_m);
+          slab_hits += SlabCellsAbove(o, moved, own_top_m[c]);
         }
         if (cell.z() < top_cell - 1) continue;
         for (int k = 1; k <= steps; ++k) {
@@ -824,13 +540,10 @@ class HypothesisBuilder {
   /// in [z_low, z_high] above the ignored floor band.
   template <typename Visit>
   void ForEachEntryInColumn(int x, int y, int z_low, int z_high, Visit&& visit) const {
-    const auto runs = grid_.runs();
-    for (uint32_t r : grid_.ColumnFrom(Eigen::Vector3i(x, y, z_low))) {
-      const Eigen::Vector3i cell = VoxelOfKey(runs[r].key);
-      if (cell.z() > z_high) break;
-      if (InIgnoredBand(cell)) continue;
-      for (const CellEntry& entry : grid_.items(runs[r])) visit(entry);
-    }
+    ForEachCellInColumn(Eigen::Vector3i(x, y, z_low), z_high, true,
+                        [&](std::span<const CellEntry> entries) {
+                          for (const CellEntry& entry : entries) visit(entry);
+                        });
   }
 
   /// The index of the grid cell holding a coordinate (metres).
@@ -956,8 +669,10 @@ class HypothesisBuilder {
   std::vector<SegmentVoxel> voxels_;
   OccupancyGrid grid_;
   const affmap_segmented_view& view_;  ///< outlives the builder (BuildHypotheses' argument)
+  int slab_layers_;  ///< the layers a slab of slab_thickness_m reaches over a cell
   ViewHypotheses out_;
   std::vector<std::set<int>> supporters_, load_;
+  std::vector<Eigen::AlignedBox3f> extents_;  ///< per object, its segments' bounding box
   SurfaceLayers surface_layers_;  ///< where horizontal movable surfaces lie, for the slab search
   std::vector<std::vector<uint32_t>> object_cells_;  ///< run indices of each object's cells
   std::vector<std::vector<Eigen::Vector2f>> footprint_points_;
