@@ -37,9 +37,13 @@ ProfileLimits ProfileLimitsFromJson(const char* text);
 struct HypothesisConfig {
   float voxel_m = 0.02f;           ///< occupancy grid resolution
   float floor_max_z_m = 0.05f;     ///< horizontal segments below this are floor
+  /// Segments whose centroid lies this low are floor whatever their normal: a noisy floor patch,
+  /// or floor the region growing ran into an object's foot from.
+  float floor_max_centroid_z_m = 0.02f;
   float ignore_below_z_m = 0.04f;  ///< cells this low are floor noise for sweeps
   float wall_min_top_z_m = 1.5f;   ///< vertical planes reaching this high are walls
   float wall_min_span_z_m = 1.2f;  ///< ... or spanning this much height
+  float wall_min_width_m = 1.6f;   ///< ... or this wide (a head-height sensor sees walls' feet)
   float stack_tolerance_m =
       0.03f;  ///< "entirely above": lowest point over the other's top minus this
   float surface_step_m = 0.015f;  ///< horizontal surfaces further apart in height are stacked

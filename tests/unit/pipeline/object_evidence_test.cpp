@@ -286,5 +286,28 @@ TEST(ObjectEvidenceTest, ATopOverAnUprightPartIsNotItsLoadOncePartedFromIt) {
   EXPECT_GT(back.lift_hits, 0) << "the top over it blocks its lift";
 }
 
+TEST(ObjectEvidenceTest, AWideVerticalPlaneIsAWallEvenWhereTheViewSeesOnlyItsFoot) {
+  HandBuiltView scene = HeadView();
+  // A head-height sensor sees a wall 2 m away up to about its own height: 1.1 m of a plane 2 m
+  // wide. A box face as tall and 1 m wide stays movable.
+  scene.AddSegment(FacePoints({3.0f, -1.0f, 0.0f}, {3.0f, 1.0f, 1.1f}, Face::kFront));
+  scene.AddSegment(FacePoints({1.5f, -0.5f, 0.0f}, {1.5f, 0.5f, 1.1f}, Face::kFront));
+  const ViewHypotheses h = RuleHypotheses(scene.Abi());
+  EXPECT_EQ(h.roles[0], SegmentRole::kWall);
+  EXPECT_EQ(h.roles[1], SegmentRole::kMovable);
+}
+
+TEST(ObjectEvidenceTest, ASegmentCentredOnTheFloorIsFloorWhateverItsNormal) {
+  HandBuiltView scene = HeadView();
+  // An upright strip from 0.02 m under the floor (sensor noise) to 0.05 m over it: its centroid
+  // 0.015 m high, its top above the floor band. The same strip raised by 0.03 m (a box's foot)
+  // stays movable.
+  scene.AddSegment(FacePoints({1.5f, -0.2f, -0.02f}, {1.5f, 0.2f, 0.05f}, Face::kFront));
+  scene.AddSegment(FacePoints({2.0f, -0.2f, 0.01f}, {2.0f, 0.2f, 0.08f}, Face::kFront));
+  const ViewHypotheses h = RuleHypotheses(scene.Abi());
+  EXPECT_EQ(h.roles[0], SegmentRole::kFloor);
+  EXPECT_EQ(h.roles[1], SegmentRole::kMovable);
+}
+
 }  // namespace
 }  // namespace affmap::plugins
