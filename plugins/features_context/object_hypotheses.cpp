@@ -27,7 +27,8 @@ constexpr float kUprightMaxNormalZ = 0.5f;  ///< |normal z| under this: an uprig
 constexpr int kDirections[4][2] = {{1, 0}, {0, 1}, {-1, 0}, {0, -1}};  // front, left, back, right
 
 /// True when the segment is a vertical plane: its normal within about 11 degrees of horizontal
-/// and its points a tenth as spread across the plane as along its narrower side.
+/// and the variance of its points across the plane under a tenth of that along its narrower
+/// side.
 bool IsVerticalPlane(const SegmentStats& s) {
   return std::abs(s.pca_normal.z()) < 0.2f && s.eigenvalues(2) < 0.1f * s.eigenvalues(1);
 }
@@ -38,10 +39,10 @@ SegmentRole RoleOf(const SegmentStats& s, const HypothesisConfig& config) {
   if (s.centroid.z() < config.floor_max_centroid_z_m) return SegmentRole::kFloor;
   const bool vertical = IsVerticalPlane(s);
   const float span_z = s.max.z() - s.min.z();
-  // The points of a plane L wide spread along it with variance L^2 / 12.
-  const float width_m = std::sqrt(12.f * s.eigenvalues(0));
+  // Points spread evenly over a length L have variance L^2 / 12 along it.
+  const float length_m = std::sqrt(12.f * s.eigenvalues(0));
   if (vertical && (s.max.z() > config.wall_min_top_z_m || span_z > config.wall_min_span_z_m ||
-                   width_m > config.wall_min_width_m)) {
+                   length_m > config.wall_min_length_m)) {
     return SegmentRole::kWall;
   }
   return SegmentRole::kMovable;

@@ -43,7 +43,9 @@ struct HypothesisConfig {
   float ignore_below_z_m = 0.04f;  ///< cells this low are floor noise for sweeps
   float wall_min_top_z_m = 1.5f;   ///< vertical planes reaching this high are walls
   float wall_min_span_z_m = 1.2f;  ///< ... or spanning this much height
-  float wall_min_width_m = 1.6f;   ///< ... or this wide (a head-height sensor sees walls' feet)
+  /// ... or this long (a head-height sensor sees a wall only to about its own height, often
+  /// less; a desk's front panel this long would be taken for a wall too).
+  float wall_min_length_m = 1.6f;
   float stack_tolerance_m =
       0.03f;  ///< "entirely above": lowest point over the other's top minus this
   float surface_step_m = 0.015f;  ///< horizontal surfaces further apart in height are stacked

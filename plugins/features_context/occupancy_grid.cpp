@@ -1,6 +1,5 @@
 #include "occupancy_grid.h"
 
-#include <Eigen/Geometry>
 #include <algorithm>
 #include <climits>
 
@@ -176,6 +175,7 @@ std::vector<std::pair<uint32_t, uint32_t>> AdjacentPairs(const OccupancyGrid& gr
 
 void SurfaceLayers::Build(const OccupancyGrid& grid, const std::vector<bool>& is_surface,
                           const std::vector<int>& object_of) {
+  *this = SurfaceLayers();
   const auto runs = grid.runs();
   std::vector<uint32_t> surface_runs;
   Eigen::Vector3i low = Eigen::Vector3i::Constant(INT_MAX), high = -low;

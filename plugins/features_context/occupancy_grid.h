@@ -66,9 +66,9 @@ class OccupancyGrid {
   }
 
  private:
-  VoxelIndex<CellEntry> cells_;
-  VoxelIndex<uint32_t> columns_;
-  std::array<AxisRows, 2> rows_;
+  VoxelIndex<CellEntry> cells_;   ///< the entries of each occupied cell, by cell key
+  VoxelIndex<uint32_t> columns_;  ///< per column key, its cells' run indices bottom up
+  std::array<AxisRows, 2> rows_;  ///< the occupied cells along x and along y
 };
 
 /// Pairs (a, b), a < b, of the num_segments segments with voxels in the same or adjacent cells
@@ -83,8 +83,9 @@ std::vector<std::pair<uint32_t, uint32_t>> AdjacentPairs(const OccupancyGrid& gr
 class SurfaceLayers {
  public:
   /// Marks the cells of the grid holding an entry of a segment s with is_surface[s], each owned
-  /// by the object object_of[s]. The map spans the surfaces' extent only; beyond kMaxColumns
-  /// columns (stray far points) it is not built and MayHold always says yes.
+  /// by the object object_of[s], replacing what an earlier call marked. The map spans the surfaces'
+  /// extent only; beyond kMaxColumns columns (stray far points) it is not built and MayHold always
+  /// says yes.
   void Build(const OccupancyGrid& grid, const std::vector<bool>& is_surface,
              const std::vector<int>& object_of);
 
@@ -93,13 +94,14 @@ class SurfaceLayers {
   bool MayHold(int x, int y, int z_low, int z_high, int object) const;
 
  private:
-  static constexpr int kLayers = 128;
+  static constexpr int kLayers = 128;  ///< layers a column's mask holds, from origin_.z()
   static constexpr size_t kMaxColumns = size_t{1} << 21;  ///< 40 MB; 29 x 29 m of 2 cm cells
   static constexpr int kNoOwner = -1, kShared = -2;
   size_t Column(int x, int y) const { return static_cast<size_t>(y) * width_ + x; }
 
-  Eigen::Vector3i origin_ = Eigen::Vector3i::Zero();
-  int width_ = 0, depth_ = 0;
+  Eigen::Vector3i origin_ = Eigen::Vector3i::Zero();  ///< the lowest surface cell's corner
+  int width_ = 0, depth_ = 0;                         ///< columns along x and y
+  /// Per column, bit z % 64 of word z / 64 set when layer origin_.z() + z holds a surface.
   std::vector<std::array<uint64_t, 2>> masks_;
   std::vector<int> owners_;  ///< per column: the surfaces' one object, kNoOwner or kShared
   bool overflow_ = false;    ///< a surface lies above the 128 layers

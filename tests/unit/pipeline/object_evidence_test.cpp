@@ -289,12 +289,14 @@ TEST(ObjectEvidenceTest, ATopOverAnUprightPartIsNotItsLoadOncePartedFromIt) {
 TEST(ObjectEvidenceTest, AWideVerticalPlaneIsAWallEvenWhereTheViewSeesOnlyItsFoot) {
   HandBuiltView scene = HeadView();
   // A head-height sensor sees a wall 2 m away up to about its own height: 1.1 m of a plane 2 m
-  // wide. A box face as tall and 1 m wide stays movable.
+  // long. A box face as tall and 1 m wide, and a table's side rail 1.5 m long, stay movable.
   scene.AddSegment(FacePoints({3.0f, -1.0f, 0.0f}, {3.0f, 1.0f, 1.1f}, Face::kFront));
   scene.AddSegment(FacePoints({1.5f, -0.5f, 0.0f}, {1.5f, 0.5f, 1.1f}, Face::kFront));
+  scene.AddSegment(FacePoints({1.0f, -2.5f, 0.62f}, {1.0f, -1.0f, 0.72f}, Face::kFront));
   const ViewHypotheses h = RuleHypotheses(scene.Abi());
   EXPECT_EQ(h.roles[0], SegmentRole::kWall);
   EXPECT_EQ(h.roles[1], SegmentRole::kMovable);
+  EXPECT_EQ(h.roles[2], SegmentRole::kMovable);
 }
 
 TEST(ObjectEvidenceTest, ASegmentCentredOnTheFloorIsFloorWhateverItsNormal) {
