@@ -33,6 +33,18 @@ bool IsVerticalPlane(const SegmentStats& s) {
   return std::abs(s.pca_normal.z()) < 0.2f && s.eigenvalues(2) < 0.1f * s.eigenvalues(1);
 }
 
+/// True when the vertical plane `piece` lies in the plane of `wall`: normals within about 11
+/// degrees, its centroid at most tolerance_m from the wall's plane and within the wall's extent
+/// from above grown by margin_m (a piece of wall seen between a table's legs).
+bool LiesInWall(const SegmentStats& piece, const SegmentStats& wall, float tolerance_m,
+                float margin_m) {
+  if (std::abs(piece.pca_normal.dot(wall.pca_normal)) < 0.98f) return false;
+  if (std::abs((piece.centroid - wall.centroid).dot(wall.pca_normal)) > tolerance_m) return false;
+  const Eigen::Vector2f c = piece.centroid.head<2>();
+  return (c.array() >= wall.min.head<2>().array() - margin_m).all() &&
+         (c.array() <= wall.max.head<2>().array() + margin_m).all();
+}
+
 SegmentRole RoleOf(const SegmentStats& s, const HypothesisConfig& config) {
   if (s.max.z() < config.ignore_below_z_m) return SegmentRole::kFloor;
   if (s.horizontal() && s.centroid.z() < config.floor_max_z_m) return SegmentRole::kFloor;
@@ -164,10 +176,23 @@ class HypothesisBuilder {
  private:
   bool Movable(uint32_t s) const { return out_.roles[s] == SegmentRole::kMovable; }
 
-  /// Each segment's role before grouping: floor, wall or movable.
+  /// Each segment's role before grouping: floor, wall or movable. A vertical plane lying in a
+  /// wall's plane is wall too (the pieces of a wall that furniture cuts up).
   void AssignRoles() {
     out_.roles.resize(stats_.size());
-    for (size_t s = 0; s < stats_.size(); ++s) out_.roles[s] = RoleOf(stats_[s], config_);
+    std::vector<uint32_t> walls;
+    for (uint32_t s = 0; s < stats_.size(); ++s) {
+      out_.roles[s] = RoleOf(stats_[s], config_);
+      if (out_.roles[s] == SegmentRole::kWall) walls.push_back(s);
+    }
+    for (uint32_t s = 0; s < stats_.size(); ++s) {
+      if (out_.roles[s] != SegmentRole::kMovable || !IsVerticalPlane(stats_[s])) continue;
+      const bool in_wall = std::any_of(walls.begin(), walls.end(), [&](uint32_t w) {
+        return LiesInWall(stats_[s], stats_[w], config_.wall_plane_tolerance_m,
+                          config_.wall_piece_margin_m);
+      });
+      if (in_wall) out_.roles[s] = SegmentRole::kWall;
+    }
   }
 
   void JoinLegsToSurfaces(UnionFind& components) const {

@@ -46,6 +46,8 @@ struct HypothesisConfig {
   /// ... or this long (a head-height sensor sees a wall only to about its own height, often
   /// less; a desk's front panel this long would be taken for a wall too).
   float wall_min_length_m = 1.6f;
+  float wall_plane_tolerance_m = 0.03f;  ///< a vertical plane this near a wall's plane is wall
+  float wall_piece_margin_m = 0.3f;      ///< ... when within the wall's extent grown by this
   float stack_tolerance_m =
       0.03f;  ///< "entirely above": lowest point over the other's top minus this
   float surface_step_m = 0.015f;  ///< horizontal surfaces further apart in height are stacked

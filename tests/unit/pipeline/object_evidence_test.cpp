@@ -299,6 +299,19 @@ TEST(ObjectEvidenceTest, AWideVerticalPlaneIsAWallEvenWhereTheViewSeesOnlyItsFoo
   EXPECT_EQ(h.roles[2], SegmentRole::kMovable);
 }
 
+TEST(ObjectEvidenceTest, APieceOfWallBetweenFurnitureIsWallAndAFaceBeforeItIsNot) {
+  HandBuiltView scene = HeadView();
+  // A wall 2 m long seen over a table, and a piece of it seen between the table's legs, 1 cm
+  // off its plane from the noise; a box face parallel to the wall 0.3 m in front of it.
+  scene.AddSegment(FacePoints({3.0f, -1.0f, 0.75f}, {3.0f, 1.0f, 1.1f}, Face::kFront));
+  scene.AddSegment(FacePoints({3.01f, -0.3f, 0.1f}, {3.01f, 0.1f, 0.5f}, Face::kFront));
+  scene.AddSegment(FacePoints({2.7f, 0.3f, 0.1f}, {2.7f, 0.7f, 0.5f}, Face::kFront));
+  const ViewHypotheses h = RuleHypotheses(scene.Abi());
+  ASSERT_EQ(h.roles[0], SegmentRole::kWall);
+  EXPECT_EQ(h.roles[1], SegmentRole::kWall);
+  EXPECT_EQ(h.roles[2], SegmentRole::kMovable);
+}
+
 TEST(ObjectEvidenceTest, ASegmentCentredOnTheFloorIsFloorWhateverItsNormal) {
   HandBuiltView scene = HeadView();
   // An upright strip from 0.02 m under the floor (sensor noise) to 0.05 m over it: its centroid
