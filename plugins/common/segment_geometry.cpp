@@ -13,9 +13,14 @@ namespace affmap::plugins {
 
 float SegmentStats::width_m() const { return std::sqrt(12.f * std::max(0.f, eigenvalues(1))); }
 
+bool SegmentStats::planar() const { return eigenvalues(2) < 0.1f * eigenvalues(1); }
+
 bool SegmentStats::horizontal(float min_abs_nz) const {
-  const bool planar = eigenvalues(2) < 0.1f * eigenvalues(1);
-  return planar && std::abs(pca_normal.z()) > min_abs_nz;
+  return planar() && std::abs(pca_normal.z()) > min_abs_nz;
+}
+
+bool SegmentStats::vertical_plane(float max_abs_nz) const {
+  return planar() && std::abs(pca_normal.z()) < max_abs_nz;
 }
 
 Eigen::Vector3f SegmentPoint(const affmap_segmented_view& view, uint32_t index) {

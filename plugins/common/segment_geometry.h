@@ -26,8 +26,14 @@ struct SegmentStats {
 
   /// Extent along the second principal axis, sqrt(12 lambda_1): a part's width (metres).
   float width_m() const;
+  /// True when the points' variance across the best-fit plane is under a tenth of that along
+  /// its narrower side.
+  bool planar() const;
   /// True for a planar patch whose normal is within acos(min_abs_nz) of vertical.
   bool horizontal(float min_abs_nz = 0.85f) const;
+  /// True for a planar patch whose normal is within asin(max_abs_nz) of horizontal (about 11
+  /// degrees by default): a wall, a box's side.
+  bool vertical_plane(float max_abs_nz = 0.2f) const;
 };
 
 /// Points of segment s: view.segment_points[view.segment_offsets[s] .. [s+1]).

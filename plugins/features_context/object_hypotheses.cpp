@@ -3,6 +3,7 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <array>
+#include <cassert>
 #include <cmath>
 #include <cstdint>
 #include <map>
@@ -26,13 +27,6 @@ namespace {
 constexpr float kUprightMaxNormalZ = 0.5f;  ///< |normal z| under this: an upright part
 constexpr int kDirections[4][2] = {{1, 0}, {0, 1}, {-1, 0}, {0, -1}};  // front, left, back, right
 
-/// True when the segment is a vertical plane: its normal within about 11 degrees of horizontal
-/// and the variance of its points across the plane under a tenth of that along its narrower
-/// side.
-bool IsVerticalPlane(const SegmentStats& s) {
-  return std::abs(s.pca_normal.z()) < 0.2f && s.eigenvalues(2) < 0.1f * s.eigenvalues(1);
-}
-
 /// True when the vertical plane `piece` lies in the plane of `wall`: normals within about 11
 /// degrees, its centroid at most tolerance_m from the wall's plane and within the wall's extent
 /// from above grown by margin_m (a piece of wall seen between a table's legs).
@@ -49,7 +43,7 @@ SegmentRole RoleOf(const SegmentStats& s, const HypothesisConfig& config) {
   if (s.max.z() < config.ignore_below_z_m) return SegmentRole::kFloor;
   if (s.horizontal() && s.centroid.z() < config.floor_max_z_m) return SegmentRole::kFloor;
   if (s.centroid.z() < config.floor_max_centroid_z_m) return SegmentRole::kFloor;
-  const bool vertical = IsVerticalPlane(s);
+  const bool vertical = s.vertical_plane();
   const float span_z = s.max.z() - s.min.z();
   // Points spread evenly over a length L have variance L^2 / 12 along it.
   const float length_m = std::sqrt(12.f * s.eigenvalues(0));
@@ -157,7 +151,7 @@ class HypothesisBuilder {
     for (uint32_t s = 0; s < stats_.size(); ++s) {
       movable_surface[s] = Movable(s) && stats_[s].horizontal();
     }
-    surface_layers_.Build(grid_, movable_surface, out_.segment_object);
+    surface_layers_ = SurfaceLayers(grid_, movable_surface, out_.segment_object);
     // Largest objects first, so that the threads finish together instead of one taking the
     // floor or a table at the end while the others wait.
     std::vector<int> by_size(out_.objects.size());
@@ -186,7 +180,7 @@ class HypothesisBuilder {
       if (out_.roles[s] == SegmentRole::kWall) walls.push_back(s);
     }
     for (uint32_t s = 0; s < stats_.size(); ++s) {
-      if (out_.roles[s] != SegmentRole::kMovable || !IsVerticalPlane(stats_[s])) continue;
+      if (out_.roles[s] != SegmentRole::kMovable || !stats_[s].vertical_plane()) continue;
       const bool in_wall = std::any_of(walls.begin(), walls.end(), [&](uint32_t w) {
         return LiesInWall(stats_[s], stats_[w], config_.wall_plane_tolerance_m,
                           config_.wall_piece_margin_m);
@@ -360,8 +354,10 @@ class HypothesisBuilder {
   }
 
   /// Each object's cells (once per cell, in key order), the points of its footprint (a cell's
-  /// mean of the object's lowest segment there) and its height range.
+  /// mean of the object's lowest segment there) and its height range. After GroupSegments, whose
+  /// boxes (extents_) give the height range.
   void CollectCells() {
+    assert(extents_.size() == out_.objects.size());
     object_cells_.assign(out_.objects.size(), {});
     footprint_points_.assign(out_.objects.size(), {});
     std::vector<size_t> last_run(out_.objects.size(), SIZE_MAX);  // the run an object last met

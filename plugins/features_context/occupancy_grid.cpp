@@ -173,9 +173,8 @@ std::vector<std::pair<uint32_t, uint32_t>> AdjacentPairs(const OccupancyGrid& gr
   return pairs.TakeSorted();
 }
 
-void SurfaceLayers::Build(const OccupancyGrid& grid, const std::vector<bool>& is_surface,
-                          const std::vector<int>& object_of) {
-  *this = SurfaceLayers();
+SurfaceLayers::SurfaceLayers(const OccupancyGrid& grid, const std::vector<bool>& is_surface,
+                             const std::vector<int>& object_of) {
   const auto runs = grid.runs();
   std::vector<uint32_t> surface_runs;
   Eigen::Vector3i low = Eigen::Vector3i::Constant(INT_MAX), high = -low;

@@ -82,12 +82,13 @@ std::vector<std::pair<uint32_t, uint32_t>> AdjacentPairs(const OccupancyGrid& gr
 /// search looks a column up only where another object's slab may be.
 class SurfaceLayers {
  public:
+  /// No surfaces: MayHold always says no.
+  SurfaceLayers() = default;
   /// Marks the cells of the grid holding an entry of a segment s with is_surface[s], each owned
-  /// by the object object_of[s], replacing what an earlier call marked. The map spans the surfaces'
-  /// extent only; beyond kMaxColumns columns (stray far points) it is not built and MayHold always
-  /// says yes.
-  void Build(const OccupancyGrid& grid, const std::vector<bool>& is_surface,
-             const std::vector<int>& object_of);
+  /// by the object object_of[s]. The map spans the surfaces' extent only; beyond kMaxColumns
+  /// columns (stray far points) it is not built and MayHold always says yes.
+  SurfaceLayers(const OccupancyGrid& grid, const std::vector<bool>& is_surface,
+                const std::vector<int>& object_of);
 
   /// False only when no cell of column (x, y) from layer z_low to z_high holds a surface of an
   /// object other than `object`.

@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "classifier_gbt/boosted_model.h"
@@ -286,42 +287,42 @@ TEST(ObjectEvidenceTest, ATopOverAnUprightPartIsNotItsLoadOncePartedFromIt) {
   EXPECT_GT(back.lift_hits, 0) << "the top over it blocks its lift";
 }
 
-TEST(ObjectEvidenceTest, AWideVerticalPlaneIsAWallEvenWhereTheViewSeesOnlyItsFoot) {
+/// The roles the rules give the -x faces of boxes [min, max] in one head-height view, in order.
+std::vector<SegmentRole> RolesOfFronts(
+    const std::vector<std::pair<Eigen::Vector3f, Eigen::Vector3f>>& fronts) {
   HandBuiltView scene = HeadView();
+  for (const auto& [min, max] : fronts) scene.AddSegment(FacePoints(min, max, Face::kFront));
+  return RuleHypotheses(scene.Abi()).roles;
+}
+
+constexpr SegmentRole kWall = SegmentRole::kWall, kMovable = SegmentRole::kMovable,
+                      kFloor = SegmentRole::kFloor;
+
+TEST(ObjectEvidenceTest, AWideVerticalPlaneIsAWallEvenWhereTheViewSeesOnlyItsFoot) {
   // A head-height sensor sees a wall 2 m away up to about its own height: 1.1 m of a plane 2 m
   // long. A box face as tall and 1 m wide, and a table's side rail 1.5 m long, stay movable.
-  scene.AddSegment(FacePoints({3.0f, -1.0f, 0.0f}, {3.0f, 1.0f, 1.1f}, Face::kFront));
-  scene.AddSegment(FacePoints({1.5f, -0.5f, 0.0f}, {1.5f, 0.5f, 1.1f}, Face::kFront));
-  scene.AddSegment(FacePoints({1.0f, -2.5f, 0.62f}, {1.0f, -1.0f, 0.72f}, Face::kFront));
-  const ViewHypotheses h = RuleHypotheses(scene.Abi());
-  EXPECT_EQ(h.roles[0], SegmentRole::kWall);
-  EXPECT_EQ(h.roles[1], SegmentRole::kMovable);
-  EXPECT_EQ(h.roles[2], SegmentRole::kMovable);
+  const auto roles = RolesOfFronts({{{3.0f, -1.0f, 0.0f}, {3.0f, 1.0f, 1.1f}},
+                                    {{1.5f, -0.5f, 0.0f}, {1.5f, 0.5f, 1.1f}},
+                                    {{1.0f, -2.5f, 0.62f}, {1.0f, -1.0f, 0.72f}}});
+  EXPECT_EQ(roles, (std::vector{kWall, kMovable, kMovable}));
 }
 
 TEST(ObjectEvidenceTest, APieceOfWallBetweenFurnitureIsWallAndAFaceBeforeItIsNot) {
-  HandBuiltView scene = HeadView();
   // A wall 2 m long seen over a table, and a piece of it seen between the table's legs, 1 cm
   // off its plane from the noise; a box face parallel to the wall 0.3 m in front of it.
-  scene.AddSegment(FacePoints({3.0f, -1.0f, 0.75f}, {3.0f, 1.0f, 1.1f}, Face::kFront));
-  scene.AddSegment(FacePoints({3.01f, -0.3f, 0.1f}, {3.01f, 0.1f, 0.5f}, Face::kFront));
-  scene.AddSegment(FacePoints({2.7f, 0.3f, 0.1f}, {2.7f, 0.7f, 0.5f}, Face::kFront));
-  const ViewHypotheses h = RuleHypotheses(scene.Abi());
-  ASSERT_EQ(h.roles[0], SegmentRole::kWall);
-  EXPECT_EQ(h.roles[1], SegmentRole::kWall);
-  EXPECT_EQ(h.roles[2], SegmentRole::kMovable);
+  const auto roles = RolesOfFronts({{{3.0f, -1.0f, 0.75f}, {3.0f, 1.0f, 1.1f}},
+                                    {{3.01f, -0.3f, 0.1f}, {3.01f, 0.1f, 0.5f}},
+                                    {{2.7f, 0.3f, 0.1f}, {2.7f, 0.7f, 0.5f}}});
+  EXPECT_EQ(roles, (std::vector{kWall, kWall, kMovable}));
 }
 
 TEST(ObjectEvidenceTest, ASegmentCentredOnTheFloorIsFloorWhateverItsNormal) {
-  HandBuiltView scene = HeadView();
   // An upright strip from 0.02 m under the floor (sensor noise) to 0.05 m over it: its centroid
   // 0.015 m high, its top above the floor band. The same strip raised by 0.03 m (a box's foot)
   // stays movable.
-  scene.AddSegment(FacePoints({1.5f, -0.2f, -0.02f}, {1.5f, 0.2f, 0.05f}, Face::kFront));
-  scene.AddSegment(FacePoints({2.0f, -0.2f, 0.01f}, {2.0f, 0.2f, 0.08f}, Face::kFront));
-  const ViewHypotheses h = RuleHypotheses(scene.Abi());
-  EXPECT_EQ(h.roles[0], SegmentRole::kFloor);
-  EXPECT_EQ(h.roles[1], SegmentRole::kMovable);
+  const auto roles = RolesOfFronts(
+      {{{1.5f, -0.2f, -0.02f}, {1.5f, 0.2f, 0.05f}}, {{2.0f, -0.2f, 0.01f}, {2.0f, 0.2f, 0.08f}}});
+  EXPECT_EQ(roles, (std::vector{kFloor, kMovable}));
 }
 
 }  // namespace
