@@ -39,21 +39,6 @@ bool LiesInWall(const SegmentStats& piece, const SegmentStats& wall, float toler
          (c.array() <= wall.max.head<2>().array() + margin_m).all();
 }
 
-SegmentRole RoleOf(const SegmentStats& s, const HypothesisConfig& config) {
-  if (s.max.z() < config.ignore_below_z_m) return SegmentRole::kFloor;
-  if (s.horizontal() && s.centroid.z() < config.floor_max_z_m) return SegmentRole::kFloor;
-  if (s.centroid.z() < config.floor_max_centroid_z_m) return SegmentRole::kFloor;
-  const bool vertical = s.vertical_plane();
-  const float span_z = s.max.z() - s.min.z();
-  // Points spread evenly over a length L have variance L^2 / 12 along it.
-  const float length_m = std::sqrt(12.f * s.eigenvalues(0));
-  if (vertical && (s.max.z() > config.wall_min_top_z_m || span_z > config.wall_min_span_z_m ||
-                   length_m > config.wall_min_length_m)) {
-    return SegmentRole::kWall;
-  }
-  return SegmentRole::kMovable;
-}
-
 struct UnionFind {
   std::vector<int> parent;
   explicit UnionFind(size_t n) : parent(n) { std::iota(parent.begin(), parent.end(), 0); }
@@ -80,6 +65,39 @@ std::pair<float, float> TrimmedRange(std::vector<float>& values, float trim_frac
   const auto upper_part = values.begin() + static_cast<ptrdiff_t>(std::min(cut + 1, n - 1 - cut));
   std::nth_element(upper_part, values.begin() + (n - 1 - cut), values.end());
   return {low, values[n - 1 - cut]};
+}
+
+/// A vertical plane's length along the floor: the range of the middle 94 % of its points along
+/// the plane's horizontal axis, divided by 0.94 (the whole length, were they spread evenly), so
+/// that stray points do not lengthen it.
+float PlaneLength(const affmap_segmented_view& view, uint32_t s, const SegmentStats& stats) {
+  const Eigen::Vector2f axis =
+      Eigen::Vector2f(-stats.pca_normal.y(), stats.pca_normal.x()).normalized();
+  const uint32_t first = view.segment_offsets[s], last = view.segment_offsets[s + 1];
+  if (first == last) return 0;
+  std::vector<float> along(last - first);
+  for (uint32_t i = first; i < last; ++i) {
+    along[i - first] = axis.dot(SegmentPoint(view, view.segment_points[i]).head<2>());
+  }
+  constexpr float kTrimFraction = 0.03f;
+  const auto [low, high] = TrimmedRange(along, kTrimFraction);
+  return (high - low) / (1 - 2 * kTrimFraction);
+}
+
+/// Segment s's role by its own shape: floor, wall (a vertical plane reaching high, spanning much
+/// height or long) or movable.
+SegmentRole RoleOf(const affmap_segmented_view& view, uint32_t s, const SegmentStats& stats,
+                   const HypothesisConfig& config) {
+  if (stats.max.z() < config.ignore_below_z_m) return SegmentRole::kFloor;
+  if (stats.horizontal() && stats.centroid.z() < config.floor_max_z_m) return SegmentRole::kFloor;
+  if (stats.centroid.z() < config.floor_max_centroid_z_m) return SegmentRole::kFloor;
+  if (!stats.vertical_plane()) return SegmentRole::kMovable;
+  const float span_z = stats.max.z() - stats.min.z();
+  if (stats.max.z() > config.wall_min_top_z_m || span_z > config.wall_min_span_z_m ||
+      PlaneLength(view, s, stats) > config.wall_min_length_m) {
+    return SegmentRole::kWall;
+  }
+  return SegmentRole::kMovable;
 }
 
 /// The minimal-area rectangle (sides in metres) holding the points but trim_fraction of them at
@@ -176,7 +194,7 @@ class HypothesisBuilder {
     out_.roles.resize(stats_.size());
     std::vector<uint32_t> walls;
     for (uint32_t s = 0; s < stats_.size(); ++s) {
-      out_.roles[s] = RoleOf(stats_[s], config_);
+      out_.roles[s] = RoleOf(view_, s, stats_[s], config_);
       if (out_.roles[s] == SegmentRole::kWall) walls.push_back(s);
     }
     for (uint32_t s = 0; s < stats_.size(); ++s) {

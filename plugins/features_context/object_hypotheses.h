@@ -43,8 +43,9 @@ struct HypothesisConfig {
   float ignore_below_z_m = 0.04f;  ///< cells this low are floor noise for sweeps
   float wall_min_top_z_m = 1.5f;   ///< vertical planes reaching this high are walls
   float wall_min_span_z_m = 1.2f;  ///< ... or spanning this much height
-  /// ... or this long (a head-height sensor sees a wall only to about its own height, often
-  /// less; a desk's front panel this long would be taken for a wall too).
+  /// ... or this long along the floor, measured on the middle 94 % of its points (a head-height
+  /// sensor sees a wall only to about its own height, often less; a desk's front panel this long
+  /// would be taken for a wall too).
   float wall_min_length_m = 1.6f;
   float wall_plane_tolerance_m = 0.03f;  ///< a vertical plane this near a wall's plane is wall
   float wall_piece_margin_m = 0.3f;      ///< ... when within the wall's extent grown by this

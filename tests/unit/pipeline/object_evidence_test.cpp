@@ -307,6 +307,17 @@ TEST(ObjectEvidenceTest, AWideVerticalPlaneIsAWallEvenWhereTheViewSeesOnlyItsFoo
   EXPECT_EQ(roles, (std::vector{kWall, kMovable, kMovable}));
 }
 
+TEST(ObjectEvidenceTest, StrayPointsAlongAFaceDoNotMakeItAWall) {
+  // A box face 1 m wide with 2 % more points 3 m beside it in its plane: their spread alone
+  // would read it as a plane about 2 m long.
+  HandBuiltView scene = HeadView();
+  auto face = FacePoints({1.5f, -0.5f, 0.0f}, {1.5f, 0.5f, 1.1f}, Face::kFront);
+  const size_t stray = face.size() / 50;
+  for (size_t i = 0; i < stray; ++i) face.emplace_back(1.5f, 3.5f, 0.1f + 0.004f * i);
+  scene.AddSegment(face);
+  EXPECT_EQ(RuleHypotheses(scene.Abi()).roles, std::vector{kMovable});
+}
+
 TEST(ObjectEvidenceTest, APieceOfWallBetweenFurnitureIsWallAndAFaceBeforeItIsNot) {
   // A wall 2 m long seen over a table, and a piece of it seen between the table's legs, 1 cm
   // off its plane from the noise; a box face parallel to the wall 0.3 m in front of it.
