@@ -162,13 +162,11 @@ class HypothesisBuilder {
 
   ViewHypotheses Build() {
     AssignRoles();
+    CollectOutlines();
     GroupSegments();
     CollectCells();
-    CollectOutlines();
     std::vector<bool> movable_surface(stats_.size());
-    for (uint32_t s = 0; s < stats_.size(); ++s) {
-      movable_surface[s] = Movable(s) && stats_[s].horizontal();
-    }
+    for (uint32_t s = 0; s < stats_.size(); ++s) movable_surface[s] = MovableSurface(s);
     surface_layers_ = SurfaceLayers(grid_, movable_surface, out_.segment_object);
     // Largest objects first, so that the threads finish together instead of one taking the
     // floor or a table at the end while the others wait.
@@ -187,6 +185,7 @@ class HypothesisBuilder {
 
  private:
   bool Movable(uint32_t s) const { return out_.roles[s] == SegmentRole::kMovable; }
+  bool MovableSurface(uint32_t s) const { return Movable(s) && stats_[s].horizontal(); }
 
   /// Each segment's role before grouping: floor, wall or movable. A vertical plane lying in a
   /// wall's plane is wall too (the pieces of a wall that furniture cuts up).
@@ -277,6 +276,30 @@ class HypothesisBuilder {
     return {std::move(pairs), Eigen::MatrixXf(rows)};
   }
 
+  /// The pairs of horizontal movable surfaces one over the other: the lower one's centroid under
+  /// the upper one's outline from above and more than surface_under_surface_m lower. A chair's
+  /// seat or a box under a table top are other objects; a shelf under a desk's top, or a
+  /// trolley's two tiers, would be parted too. After CollectOutlines.
+  std::vector<SegmentPair> SurfacesOverSurfaces() const {
+    assert(outlines_.size() == stats_.size());
+    std::vector<uint32_t> surfaces;
+    for (uint32_t s = 0; s < stats_.size(); ++s) {
+      if (MovableSurface(s)) surfaces.push_back(s);
+    }
+    std::vector<SegmentPair> apart;
+    for (uint32_t upper : surfaces) {
+      for (uint32_t lower : surfaces) {
+        if (upper == lower) continue;
+        const float drop_m = stats_[upper].centroid.z() - stats_[lower].centroid.z();
+        if (drop_m > config_.surface_under_surface_m &&
+            OutlineContains(outlines_[upper], stats_[lower].centroid.head<2>())) {
+          apart.push_back({std::min(upper, lower), std::max(upper, lower)});
+        }
+      }
+    }
+    return apart;
+  }
+
   /// The learned grouping: average linkage on the model's probabilities of the nearby pairs.
   UnionFind LearnedComponents(UnionFind& rules,
                               std::span<const std::pair<uint32_t, uint32_t>> adjacent) const {
@@ -285,9 +308,10 @@ class HypothesisBuilder {
     UnionFind learned(stats_.size());
     if (pairs.empty()) return learned;
     const Eigen::VectorXf probabilities = model.Predict(rows);
+    const std::vector<SegmentPair> apart = SurfacesOverSurfaces();
     const std::vector<int> cluster = AverageLinkage(
         stats_.size(), pairs, std::span<const float>(probabilities.data(), pairs.size()),
-        model.link_threshold());
+        model.link_threshold(), apart);
     for (uint32_t s = 0; s < stats_.size(); ++s) learned.Join(static_cast<int>(s), cluster[s]);
     return learned;
   }

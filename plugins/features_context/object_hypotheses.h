@@ -52,6 +52,8 @@ struct HypothesisConfig {
   float stack_tolerance_m =
       0.03f;  ///< "entirely above": lowest point over the other's top minus this
   float surface_step_m = 0.015f;  ///< horizontal surfaces further apart in height are stacked
+  /// A horizontal surface more than this under another one's outline is never grouped with it.
+  float surface_under_surface_m = 0.15f;
   float footprint_trim_fraction = 0.03f;  ///< share of cells cut at each end of a footprint axis
   float above_search_m = 0.30f;           ///< how far above the top a push sweep also looks
   /// An object rests on what it touches only when the segments under it cover this share of its

@@ -20,6 +20,11 @@ std::vector<Eigen::Vector2f> ConvexOutline(std::vector<Eigen::Vector2f> points);
 float TravelToPoint(const std::vector<Eigen::Vector2f>& outline, const Eigen::Vector2f& point,
                     const Eigen::Vector2f& u, float margin_m);
 
+/// True when the point lies inside the outline or on its boundary, with no tolerance. The
+/// outline must be convex and counter-clockwise, as ConvexOutline makes it; one of fewer than
+/// three corners contains nothing.
+bool OutlineContains(const std::vector<Eigen::Vector2f>& outline, const Eigen::Vector2f& point);
+
 /// Where the outline's leading edge along the unit direction u lies (metres along u, from
 /// nearest_m to furthest_m) for the lateral coordinates (across u, positive to its left) in
 /// [w_low_m, w_high_m], the band clamped to the outline's lateral extent as TravelToPoint clamps

@@ -121,20 +121,25 @@ void PairFeatures(const PairContext& context, SegmentPair pair, bool adjacent, b
 }
 
 std::vector<int> AverageLinkage(size_t num_segments, std::span<const SegmentPair> pairs,
-                                std::span<const float> probabilities, float threshold) {
+                                std::span<const float> probabilities, float threshold,
+                                std::span<const SegmentPair> apart) {
   if (probabilities.size() != pairs.size()) {
     throw std::invalid_argument("one probability per pair expected");
   }
-  for (const SegmentPair& pair : pairs) {
-    if (pair.a >= num_segments || pair.b >= num_segments || pair.a == pair.b) {
-      throw std::invalid_argument("a pair names a segment out of range, or one segment twice");
+  for (std::span<const SegmentPair> list : {pairs, apart}) {
+    for (const SegmentPair& pair : list) {
+      if (pair.a >= num_segments || pair.b >= num_segments || pair.a == pair.b) {
+        throw std::invalid_argument("a pair names a segment out of range, or one segment twice");
+      }
     }
   }
   struct Link {
     double sum = 0;
     int count = 0;
+    bool apart = false;  ///< the two clusters hold a pair that must stay apart
   };
-  // links[c]: the clusters c has candidate pairs with, and their summed probabilities.
+  // links[c]: the clusters c has candidate pairs with, and their summed probabilities, or must
+  // stay apart from (apart; such an entry may hold no pair, count 0).
   std::vector<std::unordered_map<int, Link>> links(num_segments);
   for (size_t i = 0; i < pairs.size(); ++i) {
     for (auto [x, y] : {std::pair{pairs[i].a, pairs[i].b}, std::pair{pairs[i].b, pairs[i].a}}) {
@@ -143,6 +148,10 @@ std::vector<int> AverageLinkage(size_t num_segments, std::span<const SegmentPair
       ++link.count;
     }
   }
+  for (const SegmentPair& pair : apart) {
+    links[pair.a][static_cast<int>(pair.b)].apart = true;
+    links[pair.b][static_cast<int>(pair.a)].apart = true;
+  }
   std::vector<int> cluster(num_segments);
   for (size_t s = 0; s < num_segments; ++s) cluster[s] = static_cast<int>(s);
   while (true) {
@@ -150,6 +159,7 @@ std::vector<int> AverageLinkage(size_t num_segments, std::span<const SegmentPair
     int keep = -1, gone = -1;
     for (size_t c = 0; c < num_segments; ++c) {
       for (const auto& [other, link] : links[c]) {
+        if (link.apart) continue;  // every entry without a pair is an apart one
         const double mean = link.sum / link.count;
         // Ties go to the smallest ids, so that the result does not depend on hash order.
         const int lo = std::min<int>(c, other), hi = std::max<int>(c, other);
@@ -163,7 +173,7 @@ std::vector<int> AverageLinkage(size_t num_segments, std::span<const SegmentPair
       links[other].erase(gone);
       if (other == keep) continue;
       Link& into = links[keep][other];
-      into.sum += link.sum, into.count += link.count;
+      into.sum += link.sum, into.count += link.count, into.apart |= link.apart;
       links[other][keep] = into;
     }
     links[gone].clear();

@@ -48,9 +48,12 @@ void PairFeatures(const PairContext& context, SegmentPair pair, bool adjacent, b
 /// Average-linkage clustering: starting from one cluster per segment, repeatedly merges the
 /// two clusters whose candidate pairs have the highest mean probability, while that mean is at
 /// least threshold. Pairs not listed do not count (they are neither for nor against a merge).
-/// Returns a cluster representative per segment: the smallest segment id of its cluster. Throws
-/// std::invalid_argument when the sizes disagree or a pair names a segment out of range.
+/// The two segments of a pair in `apart` never end in one cluster. Returns a cluster
+/// representative per segment: the smallest segment id of its cluster. Throws
+/// std::invalid_argument when the sizes disagree or a pair of either list names a segment out
+/// of range or one segment twice.
 std::vector<int> AverageLinkage(size_t num_segments, std::span<const SegmentPair> pairs,
-                                std::span<const float> probabilities, float threshold);
+                                std::span<const float> probabilities, float threshold,
+                                std::span<const SegmentPair> apart = {});
 
 }  // namespace affmap::plugins

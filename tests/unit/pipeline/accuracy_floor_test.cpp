@@ -53,12 +53,12 @@ TEST_P(AccuracyFloorTest, DefaultModelStaysAboveTheMeasuredFigures) {
   EXPECT_GE(table->average_weighted.recall, floor.min_weighted_recall) << shown.str();
 }
 
-// Measured (README, Accuracy): synthetic-office 80.4 / 82.2 positive, 93.3 / 92.9 weighted;
-// mosd-affordance 87.7 / 89.8 positive, 82.1 / 81.4 weighted.
+// Measured (README, Accuracy): synthetic-office 80.6 / 82.7 positive, 93.5 / 93.1 weighted;
+// mosd-affordance 88.0 / 90.5 positive, 82.7 / 82.2 weighted.
 INSTANTIATE_TEST_SUITE_P(
     SharedData, AccuracyFloorTest,
-    ::testing::Values(AccuracyFloor{"synthetic-office", 0.80, 0.81, 0.93, 0.92},
-                      AccuracyFloor{"mosd-affordance", 0.87, 0.89, 0.81, 0.81}),
+    ::testing::Values(AccuracyFloor{"synthetic-office", 0.80, 0.82, 0.93, 0.92},
+                      AccuracyFloor{"mosd-affordance", 0.87, 0.89, 0.82, 0.81}),
     [](const ::testing::TestParamInfo<AccuracyFloor>& info) {
       return info.param.data_set[0] == 's' ? std::string("synthetic_office")
                                            : std::string("mosd_affordance");

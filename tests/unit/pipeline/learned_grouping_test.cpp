@@ -57,6 +57,22 @@ TEST(AverageLinkageTest, PairsNotListedDoNotCountAndWeakPairsStayApart) {
   EXPECT_NE(apart[1], apart[2]);
 }
 
+TEST(AverageLinkageTest, PairsKeptApartNeverShareACluster) {
+  const std::vector<SegmentPair> chain = {{0, 1}, {1, 2}};
+  const std::vector<SegmentPair> apart = {{0, 2}};
+  // 0 and 1 merge first (0.9); the cluster {0, 1} may not take 2, however strong (1, 2) is.
+  const auto first = AverageLinkage(3, chain, std::vector<float>{0.9f, 0.8f}, 0.5f, apart);
+  EXPECT_EQ(first[0], first[1]);
+  EXPECT_NE(first[2], first[0]);
+  // 1 and 2 merge first (0.95): then 0 stays alone.
+  const auto second = AverageLinkage(3, chain, std::vector<float>{0.9f, 0.95f}, 0.5f, apart);
+  EXPECT_EQ(second[1], second[2]);
+  EXPECT_NE(second[0], second[1]);
+  EXPECT_THROW(AverageLinkage(3, chain, std::vector<float>{0.9f, 0.8f}, 0.5f,
+                              std::vector<SegmentPair>{{0, 3}}),
+               std::invalid_argument);
+}
+
 TEST(NearbyPairsTest, TheBoundingBoxGapDecides) {
   const std::vector<SegmentStats> stats = {
       Box({0, 0, 0}, {1, 1, 1}, false),

@@ -224,11 +224,11 @@ std::vector<Eigen::Vector3f> CylinderFront(const Eigen::Vector2f& centre, float 
   return points;
 }
 
-/// A grouping model that parts every pair: trained on pairs that are never one object.
-GroupingModel PartingModel() {
+/// A grouping model that joins every nearby pair (probabilities near 1), or parts every pair.
+GroupingModel ConstantModel(bool same_object) {
   const auto columns = static_cast<Eigen::Index>(PairFeatureNames().size());
   const Eigen::MatrixXf rows = Eigen::MatrixXf::Random(8, columns);
-  const gbt::TargetMatrix same = gbt::TargetMatrix::Zero(8, 1);
+  const gbt::TargetMatrix same = gbt::TargetMatrix::Constant(8, 1, same_object ? 1 : 0);
   gbt::BoostOptions options;
   options.num_trees = 1;
   GroupingModel model;
@@ -239,12 +239,17 @@ GroupingModel PartingModel() {
   return model;
 }
 
+/// The hypotheses of a view under a grouping model that parts (or joins) every pair.
+ViewHypotheses ModelHypotheses(const affmap_segmented_view& view, bool join) {
+  static const GroupingModel parting = ConstantModel(false), joining = ConstantModel(true);
+  HypothesisConfig config;
+  config.grouping_model = join ? &joining : &parting;
+  return BuildHypotheses(view, ComputeSegmentStats(view), ProfileLimits{}, config);
+}
+
 /// The hypotheses of a view under a grouping model that parts every pair.
 ViewHypotheses PartedHypotheses(const affmap_segmented_view& view) {
-  static const GroupingModel parting = PartingModel();
-  HypothesisConfig config;
-  config.grouping_model = &parting;
-  return BuildHypotheses(view, ComputeSegmentStats(view), ProfileLimits{}, config);
+  return ModelHypotheses(view, false);
 }
 
 /// PartedHypotheses of a view whose segments 0 and 1 the rules join; records a failure unless
@@ -285,6 +290,32 @@ TEST(ObjectEvidenceTest, ATopOverAnUprightPartIsNotItsLoadOncePartedFromIt) {
   EXPECT_EQ(back.num_load, 0);
   EXPECT_EQ(h.objects[h.segment_object[1]].num_supporters, 0);
   EXPECT_GT(back.lift_hits, 0) << "the top over it blocks its lift";
+}
+
+/// Under a model joining every nearby pair (probabilities near 1): a table top at 0.73 m from
+/// x = 1 m, a seat 0.4 m deep from seat_min_x_m, seat_z_m high, and a backrest at the seat's far
+/// edge up to 1 cm under the top. Returns the objects of the top, the seat and the backrest.
+std::vector<int> TuckedChairGroups(float seat_min_x_m, float seat_z_m) {
+  HandBuiltView scene = HeadView();
+  const float seat_max_x_m = seat_min_x_m + 0.4f;
+  scene.AddSegment(FacePoints({1.0f, -0.3f, 0.73f}, {1.8f, 0.3f, 0.73f}, Face::kTop));
+  scene.AddSegment(
+      FacePoints({seat_min_x_m, -0.2f, seat_z_m}, {seat_max_x_m, 0.2f, seat_z_m}, Face::kTop));
+  scene.AddSegment(FacePoints({seat_max_x_m - 0.01f, -0.2f, seat_z_m + 0.01f},
+                              {seat_max_x_m - 0.01f, 0.2f, 0.72f}, Face::kFront));
+  return ModelHypotheses(scene.Abi(), true).segment_object;
+}
+
+TEST(ObjectEvidenceTest, ASeatUnderATableTopIsNeverGroupedWithIt) {
+  const std::vector<int> tucked = TuckedChairGroups(0.9f, 0.46f);  // 0.27 m under, centre in
+  EXPECT_NE(tucked[0], tucked[1]);
+  EXPECT_TRUE(tucked[2] == tucked[0] || tucked[2] == tucked[1]) << "the backrest joins one";
+  const std::vector<int> near = TuckedChairGroups(0.9f, 0.63f);  // 0.1 m: within the limit
+  EXPECT_EQ(near[0], near[1]);
+  EXPECT_EQ(near[1], near[2]);
+  const std::vector<int> beside = TuckedChairGroups(0.5f, 0.46f);  // centre before the top
+  EXPECT_EQ(beside[0], beside[1]);
+  EXPECT_EQ(beside[1], beside[2]);
 }
 
 /// The roles the rules give the -x faces of boxes [min, max] in one head-height view, in order.

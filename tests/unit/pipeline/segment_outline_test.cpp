@@ -54,6 +54,18 @@ TEST(SegmentOutlineTest, PointsBesideBehindOrOverTheOutlineAreNotMet) {
   EXPECT_TRUE(std::isinf(TravelToPoint({}, {1.05f, 0.5f}, kForward, 0.01f))) << "no outline";
 }
 
+TEST(SegmentOutlineTest, ContainsWhatLiesInsideOrOnTheBoundary) {
+  const auto square = ConvexOutline(SquareWithExtras());
+  EXPECT_TRUE(OutlineContains(square, {0.5f, 0.5f}));
+  EXPECT_TRUE(OutlineContains(square, {1.0f, 0.3f})) << "on an edge";
+  EXPECT_FALSE(OutlineContains(square, {1.01f, 0.5f}));
+  EXPECT_FALSE(OutlineContains(square, {0.5f, -0.01f}));
+  const auto diamond = ConvexOutline({{1, 0}, {0, 1}, {-1, 0}, {0, -1}});
+  EXPECT_TRUE(OutlineContains(diamond, {0.45f, 0.45f}));
+  EXPECT_FALSE(OutlineContains(diamond, {0.55f, 0.55f})) << "inside the box, outside the diamond";
+  EXPECT_FALSE(OutlineContains(ConvexOutline({{0, 0}, {1, 0}}), {0.5f, 0})) << "a line";
+}
+
 TEST(SegmentOutlineTest, ASlantedEdgeLeadsWhereItCrossesThePointsLine) {
   // A diamond with corners 1 m from its centre: at 0.5 m left of the centre its right-hand edge
   // (from (1, 0) to (0, 1)) lies at x = 0.5.
