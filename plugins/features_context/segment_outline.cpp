@@ -114,9 +114,7 @@ float TravelToPoint(const std::vector<Eigen::Vector2f>& outline, const Eigen::Ve
 bool OutlineContains(const std::vector<Eigen::Vector2f>& outline, const Eigen::Vector2f& point) {
   if (outline.size() < 3) return false;
   for (size_t i = 0; i < outline.size(); ++i) {
-    const Eigen::Vector2f edge = outline[(i + 1) % outline.size()] - outline[i];
-    const Eigen::Vector2f to_point = point - outline[i];
-    if (edge.x() * to_point.y() - edge.y() * to_point.x() < 0) return false;  // right of it
+    if (Cross(outline[i], outline[(i + 1) % outline.size()], point) < 0) return false;  // right
   }
   return true;
 }
