@@ -15,8 +15,10 @@
 // from the floor when nothing supports it, up to its top) for front, left, back, right;
 // part_min_width, part_log_thin; and rule_<label>: the spec's six rules applied to this evidence
 // (0/1).
-// Config keys: voxel_m, threads (HypothesisConfigFromJson); "grouping": "learned" (the default:
-// the rules' hypotheses refined by the pair model, see segment_pairs.h) or "rules"; and
+// Config keys: threads and the lengths voxel_m, floor_max_z_m, wall_min_top_z_m,
+// wall_min_span_z_m, wall_min_length_m, surface_under_surface_m, above_search_m (metres, see
+// HypothesisConfig; HypothesisConfigFromJson checks their ranges); "grouping": "learned" (the
+// default: the rules' hypotheses refined by the pair model, see segment_pairs.h) or "rules"; and
 // "grouping_model_file": a model `affmap train-grouping` wrote, instead of the compiled-in one
 // (a relative path is taken from the working directory).
 #include <cmath>

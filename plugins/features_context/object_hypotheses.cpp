@@ -11,6 +11,7 @@
 #include <numeric>
 #include <set>
 #include <span>
+#include <sstream>
 #include <stdexcept>
 #include <unordered_map>
 
@@ -769,6 +770,34 @@ ProfileLimits ProfileLimitsFromJson(const char* text) {
   return limits;
 }
 
+namespace {
+
+/// A length of HypothesisConfig that the plugin's JSON config may set, and its allowed range.
+struct ConfigLength {
+  const char* key;
+  float HypothesisConfig::*field;
+  float min_m, max_m;
+};
+
+constexpr ConfigLength kConfigLengths[] = {
+    {"voxel_m", &HypothesisConfig::voxel_m, 0.005f, 0.2f},
+    {"floor_max_z_m", &HypothesisConfig::floor_max_z_m, 0.f, 0.5f},
+    {"wall_min_top_z_m", &HypothesisConfig::wall_min_top_z_m, 0.5f, 5.f},
+    {"wall_min_span_z_m", &HypothesisConfig::wall_min_span_z_m, 0.3f, 5.f},
+    {"wall_min_length_m", &HypothesisConfig::wall_min_length_m, 0.3f, 20.f},
+    {"surface_under_surface_m", &HypothesisConfig::surface_under_surface_m, 0.02f, 2.f},
+    {"above_search_m", &HypothesisConfig::above_search_m, 0.f, 2.f},
+};
+
+/// A range bound as it reads in an error message ("0.2", not "0.200000").
+std::string FormatNumber(float value) {
+  std::ostringstream out;
+  out << value;
+  return out.str();
+}
+
+}  // namespace
+
 HypothesisConfig HypothesisConfigFromJson(const nlohmann::json& j) {
   HypothesisConfig config;
   const auto number = [&j](const char* key, auto fallback) {
@@ -777,9 +806,14 @@ HypothesisConfig HypothesisConfigFromJson(const nlohmann::json& j) {
     if (!it->is_number()) throw std::invalid_argument(std::string(key) + " must be a number");
     return it->template get<decltype(fallback)>();
   };
-  config.voxel_m = number("voxel_m", config.voxel_m);
-  if (!(config.voxel_m >= 0.005f && config.voxel_m <= 0.2f)) {
-    throw std::invalid_argument("voxel_m must be in [0.005, 0.2]");
+  for (const ConfigLength& length : kConfigLengths) {
+    float& value = config.*length.field;
+    value = number(length.key, value);
+    if (!(value >= length.min_m && value <= length.max_m)) {
+      throw std::invalid_argument(std::string(length.key) + " must be in [" +
+                                  FormatNumber(length.min_m) + ", " + FormatNumber(length.max_m) +
+                                  "]");
+    }
   }
   config.threads = number("threads", config.threads);
   if (config.threads < 1 || config.threads > 16) {

@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "features_context/grouping_model.h"
+#include "features_context/object_hypotheses.h"
 #include "features_context/segment_pairs.h"
 #include "pipeline/feature_extractor.h"
 
@@ -156,12 +157,27 @@ TEST(ContextPluginTest, TheGroupingOptionIsLearnedRulesOrAnError) {
     EXPECT_TRUE(extractor.Add(features_context_descriptor(), config).ok()) << config;
   }
   for (const char* bad : {R"({"grouping": "magic"})", R"({"grouping_model_file": "/nonexistent"})",
-                          R"({"voxel_m": "fine"})"}) {
+                          R"({"voxel_m": "fine"})", R"({"wall_min_length_m": 0.1})",
+                          R"({"surface_under_surface_m": -1})"}) {
     FeatureExtractor extractor;
     const Status refused = extractor.Add(features_context_descriptor(), bad);
     EXPECT_FALSE(refused.ok()) << bad;
     const std::string key = nlohmann::json::parse(bad).begin().key();
     EXPECT_NE(refused.message().find(key), std::string::npos) << refused.message();
+  }
+}
+
+TEST(HypothesisConfigTest, TheJsonSetsTheLengthsItNames) {
+  const HypothesisConfig config = HypothesisConfigFromJson(
+      nlohmann::json::parse(R"({"surface_under_surface_m": 0.3, "wall_min_length_m": 2.5})"));
+  EXPECT_FLOAT_EQ(config.surface_under_surface_m, 0.3f);
+  EXPECT_FLOAT_EQ(config.wall_min_length_m, 2.5f);
+  EXPECT_FLOAT_EQ(config.voxel_m, HypothesisConfig{}.voxel_m);
+  try {
+    HypothesisConfigFromJson(nlohmann::json::parse(R"({"wall_min_top_z_m": 9})"));
+    ADD_FAILURE() << "a wall height of 9 m was accepted";
+  } catch (const std::invalid_argument& error) {
+    EXPECT_STREQ(error.what(), "wall_min_top_z_m must be in [0.5, 5]");
   }
 }
 
