@@ -72,6 +72,9 @@ LabelEnsemble TrainLabel(const Eigen::MatrixXf& features, const BinMatrix& bins,
   const auto rows = static_cast<int>(features.rows());
   std::vector<double> scores(rows, ensemble.base_score), gradients(rows), hessians(rows);
   TreeTrainingData data{&bins, &edges, &gradients, &hessians, {}, {}};
+  if (static_cast<size_t>(label) < options.monotone.size()) {
+    data.monotone = &options.monotone[label];
+  }
   TreeSampler sampler(options, options.seed + 7919 * static_cast<uint64_t>(label), rows,
                       static_cast<int>(features.cols()));
   for (int round = 0; round < options.num_trees; ++round) {

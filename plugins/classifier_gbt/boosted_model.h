@@ -26,6 +26,9 @@ struct BoostOptions {
   /// averaged: their trees are kept side by side with every leaf divided by the count. More
   /// bags cost training time and model size in proportion and remove most of the seed's spread.
   int bags = 1;
+  /// Per label, per feature: +1 the label's log-odds may only rise with the feature, -1 only
+  /// fall, 0 free. Labels beyond the list, and empty lists, are free.
+  std::vector<std::vector<int8_t>> monotone;
 };
 
 /// One label: the prior log-odds plus the trees' sum is the label's log-odds.

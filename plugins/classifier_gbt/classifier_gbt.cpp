@@ -32,6 +32,10 @@ struct GbtBackend {
   static bool FromJson(const nlohmann::json& parameters, Model* model, std::string* error) {
     return affmap::gbt::ModelFromJson(parameters, model, error);
   }
+  static bool CheckShape(const Options& options, size_t cols, size_t num_labels,
+                         std::string* error) {
+    return affmap::gbt::CheckMonotoneShape(options, cols, num_labels, error);
+  }
   static size_t NumFeatures(const Model& model) { return model.num_features; }
   static size_t NumLabels(const Model& model) { return model.labels.size(); }
 };

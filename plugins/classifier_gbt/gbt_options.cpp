@@ -4,6 +4,8 @@
 #include <limits>
 #include <map>
 #include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
 
 #include "classifier_checks.h"
 
@@ -43,6 +45,30 @@ OptionReader Count(Integer* (*field)(BoostOptions*), long long low, long long hi
   };
 }
 
+/// "monotone": one array per label of one sign (-1, 0 or 1) per feature.
+bool ReadMonotone(const json& value, const std::string& key, BoostOptions* options,
+                  std::string* error) {
+  const auto refuse = [&] {
+    return classifier::Refuse(error, key +
+                                         " must be an array of arrays of -1, 0 and 1 (one "
+                                         "array per label, one sign per feature)");
+  };
+  if (!value.is_array()) return refuse();
+  std::vector<std::vector<int8_t>> signs;
+  for (const json& label : value) {
+    if (!label.is_array()) return refuse();
+    std::vector<int8_t>& row = signs.emplace_back();
+    for (const json& sign : label) {
+      if (!sign.is_number_integer() || sign.get<long long>() < -1 || sign.get<long long>() > 1) {
+        return refuse();
+      }
+      row.push_back(static_cast<int8_t>(sign.get<int>()));
+    }
+  }
+  options->monotone = std::move(signs);
+  return true;
+}
+
 const std::map<std::string, OptionReader>& Readers() {
   static const std::map<std::string, OptionReader> readers = {
       {"num_trees", Count<int>([](BoostOptions* o) { return &o->num_trees; }, 1, 5000)},
@@ -58,6 +84,7 @@ const std::map<std::string, OptionReader>& Readers() {
       {"column_subsample", Number(&BoostOptions::column_subsample, 0, true, 1)},
       {"positive_weight",
        Number(&BoostOptions::positive_weight, 0, true, classifier::kMaxPositiveWeight)},
+      {"monotone", ReadMonotone},
   };
   return readers;
 }
@@ -77,6 +104,24 @@ bool ParseBoostOptions(const json& object, const BoostOptions& base, BoostOption
   return true;
 }
 
+bool CheckMonotoneShape(const BoostOptions& options, size_t cols, size_t num_labels,
+                        std::string* error) {
+  if (options.monotone.empty()) return true;
+  if (options.monotone.size() != num_labels) {
+    return classifier::Refuse(error, "monotone lists " + std::to_string(options.monotone.size()) +
+                                         " labels, the rows have " + std::to_string(num_labels));
+  }
+  for (size_t label = 0; label < num_labels; ++label) {
+    if (options.monotone[label].size() != cols) {
+      return classifier::Refuse(error, "monotone lists " +
+                                           std::to_string(options.monotone[label].size()) +
+                                           " features for label " + std::to_string(label) +
+                                           ", the rows have " + std::to_string(cols));
+    }
+  }
+  return true;
+}
+
 json BoostOptionsToJson(const BoostOptions& options) {
   json recorded = {{"num_trees", options.num_trees},
                    {"max_depth", options.tree.max_depth},
@@ -92,6 +137,7 @@ json BoostOptionsToJson(const BoostOptions& options) {
   // files that do not use them.
   if (options.positive_weight != 1.0) recorded["positive_weight"] = options.positive_weight;
   if (options.bags != 1) recorded["bags"] = options.bags;
+  if (!options.monotone.empty()) recorded["monotone"] = options.monotone;
   return recorded;
 }
 

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <cstdint>
 #include <random>
 #include <vector>
 
@@ -47,6 +48,9 @@ struct TreeTrainingData {
   const std::vector<double>* hessians = nullptr;
   std::vector<int> rows;
   std::vector<int> columns;
+  /// Per feature: +1 the tree's value may only rise with it, -1 only fall, 0 free. Empty: all
+  /// free.
+  const std::vector<int8_t>* monotone = nullptr;
 };
 
 /// Grows one tree depth-first, choosing at each node the split of largest second-order gain.

@@ -31,6 +31,7 @@ struct LogregBackend {
   static bool FromJson(const nlohmann::json& parameters, Model* model, std::string* error) {
     return affmap::logreg::ModelFromJson(parameters, model, error);
   }
+  static bool CheckShape(const Options&, size_t, size_t, std::string*) { return true; }
   static size_t NumFeatures(const Model& model) { return model.num_features(); }
   static size_t NumLabels(const Model& model) { return model.labels.size(); }
 };

@@ -6,6 +6,8 @@
 //     using Options = ...; using Model = ...;
 //     static bool ParseOptions(const nlohmann::json& object, const Options& base, Options* out,
 //                              std::string* error);            // unknown keys are errors
+//     static bool CheckShape(const Options& o, size_t cols, size_t num_labels,
+//                            std::string* error);  // options that name features or labels
 //     static Model Train(const RowMajorFloats& x, const RowMajorTargets& y, const Options& o);
 //     static Eigen::MatrixXf Predict(const Model& m, const RowMajorFloats& x);  // rows x labels
 //     static nlohmann::json ToJson(const Model& m);
@@ -157,7 +159,8 @@ class ClassifierAbi {
       if (!CheckLabelCount(*instance, num_labels, &error) ||
           !CheckFiniteFeatures(features, rows, cols, &error) ||
           !CheckBinaryTargets(targets, rows, num_labels, &error) ||
-          !ParseOptionsText(options_json, instance->defaults, &options, &error)) {
+          !ParseOptionsText(options_json, instance->defaults, &options, &error) ||
+          !Backend::CheckShape(options, cols, num_labels, &error)) {
         return sdk::Fail(err, error);
       }
       const auto rows_index = static_cast<Eigen::Index>(rows);

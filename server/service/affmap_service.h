@@ -119,7 +119,7 @@ class AffmapService {
   Result<std::vector<store::ModelRecord>> ListModels() const;
   Result<store::ModelRecord> GetModel(int64_t id) const;
   /// Queues a training job; returns its id.
-  Result<int64_t> StartTraining(const TrainRequest& request);
+  Result<int64_t> StartTraining(TrainRequest request);
   Result<store::JobRecord> GetJob(int64_t id) const;
   /// Makes a stored model active and re-scores every stored segment; returns their count.
   Result<size_t> ActivateModel(int64_t id);

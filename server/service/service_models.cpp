@@ -1,5 +1,7 @@
 // Models and training jobs: rows from labelled segments and generated scenes, Table II by
 // grouped cross-validation, a model stored and optionally activated; activation re-scores.
+#include <algorithm>
+#include <cstddef>
 #include <cstdio>
 #include <filesystem>
 #include <map>
@@ -10,6 +12,7 @@
 #include "learning/classifier.h"
 #include "learning/cross_validation.h"
 #include "learning/metrics.h"
+#include "learning/monotone_constraints.h"
 #include "pipeline/labelled_rows.h"
 #include "pipeline/pipeline_record.h"
 #include "service/service_internal.h"
@@ -36,15 +39,18 @@ Eigen::MatrixXf ToMatrix(const std::vector<std::vector<float>>& rows, size_t col
 }
 
 /// Ok when the classifier plugin accepts options; its refusal otherwise. Only the plugin knows
-/// its keys and ranges, so it trains once on two rows (every label negative, then positive):
-/// a bad option is refused before any job is queued, not when the job gets to it.
+/// its keys and ranges, so it trains once on two rows of cols features (all 0 and every label
+/// negative, then all 1 and positive): a bad option is refused before any job is queued, not
+/// when the job gets to it.
 Status CheckTrainingOptions(const affmap_plugin_descriptor* descriptor,
-                            const nlohmann::json& options) {
+                            const nlohmann::json& options, size_t cols) {
   auto classifier = Classifier::Create(descriptor);
   if (!classifier.ok()) return classifier.status();
   LabelTruth positive{};
   positive.fill(true);
-  return classifier->Train(std::vector<float>{0.f, 1.f}, 1, {LabelTruth{}, positive}, options);
+  std::vector<float> features(2 * cols, 0.f);
+  std::fill(features.begin() + static_cast<std::ptrdiff_t>(cols), features.end(), 1.f);
+  return classifier->Train(features, cols, {LabelTruth{}, positive}, options);
 }
 
 }  // namespace
@@ -70,7 +76,7 @@ void AffmapService::LogPipelineDifferences(const std::string& what, const ModelF
   }
 }
 
-Result<int64_t> AffmapService::StartTraining(const TrainRequest& request) {
+Result<int64_t> AffmapService::StartTraining(TrainRequest request) {
   if (draining_) return Status(ErrorCode::kUnavailable, "the server is shutting down");
   for (const std::string& map : request.maps) {
     if (auto state = MapOrError(map); !state.ok()) return state.status();
@@ -80,8 +86,11 @@ Result<int64_t> AffmapService::StartTraining(const TrainRequest& request) {
                   "no classifier plugin named '" + request.classifier +
                       "' (classifier_logreg and classifier_gbt are built in)");
   }
-  if (Status checked =
-          CheckTrainingOptions(runtime_->Classifier(request.classifier), request.options);
+  auto resolved = ResolveMonotoneNames(request.options, FeatureNames());
+  if (!resolved.ok()) return Status(ErrorCode::kInvalidValue, resolved.status().message());
+  request.options = *resolved;
+  if (Status checked = CheckTrainingOptions(runtime_->Classifier(request.classifier),
+                                            request.options, FeatureNames().size());
       !checked.ok()) {
     return checked;
   }

@@ -76,13 +76,23 @@ TEST_F(ModelsTest, BadTrainingRequests) {
   EXPECT_NE(bad_weight->body.find("positive_weight"), std::string::npos) << bad_weight->body;
   EXPECT_TRUE(IsError(PostModel(R"({"synthetic_seeds": "1", "options": {"lambda": 1}})"), 422,
                       "invalid_value"));
+  // Monotone constraints by name are resolved against the server's feature layout first.
+  auto bad_feature = PostModel(
+      R"({"synthetic_seeds": "1", "classifier": "classifier_gbt",
+          "options": {"monotone": {"liftable": {"weight_kg": -1}}}})");
+  ASSERT_TRUE(bad_feature);
+  EXPECT_TRUE(IsError(bad_feature, 422, "invalid_value"));
+  EXPECT_NE(bad_feature->body.find("weight_kg"), std::string::npos) << bad_feature->body;
+  EXPECT_TRUE(IsError(PostModel(R"({"synthetic_seeds": "1", "options": {"monotone": "physical"}})"),
+                      422, "invalid_value"));  // the logistic regression has no such option
 }
 
 // The boosted trees plugin trains through the same job and its model is used for uploads.
 TEST_F(ModelsTest, TrainsAndActivatesTheBoostedTreesClassifier) {
   auto post = PostModel(
       R"({"name": "trees", "synthetic_seeds": "3", "folds": 2, "classifier": "classifier_gbt",
-          "options": {"num_trees": 40, "positive_weight": 0.7}, "activate": true})");
+          "options": {"num_trees": 40, "positive_weight": 0.7, "monotone": "physical"},
+          "activate": true})");
   ASSERT_TRUE(IsJson(post, 202, "job_accepted.schema.json"));
   const json done = WaitForJob(BodyJson(post)["job"]["id"]);
   ASSERT_EQ(done["state"], "succeeded") << done.dump();
@@ -92,6 +102,7 @@ TEST_F(ModelsTest, TrainsAndActivatesTheBoostedTreesClassifier) {
   EXPECT_TRUE(model["active"].get<bool>());
   EXPECT_EQ(model["training_options"]["num_trees"], 40) << model.dump();
   EXPECT_EQ(model["training_options"]["positive_weight"], 0.7) << model.dump();
+  EXPECT_EQ(model["training_options"]["monotone"].size(), 6u) << model.dump();
   EXPECT_EQ(model["pipeline_differences"], json::array()) << model.dump();
   const json segments = UploadBoxScene("trees");
   ASSERT_FALSE(segments["segments"].empty());

@@ -12,6 +12,7 @@
 #include "learning/classifier.h"
 #include "learning/cross_validation.h"
 #include "learning/model_file.h"
+#include "learning/monotone_constraints.h"
 #include "pipeline/pipeline_record.h"
 
 namespace affmap::cli {
@@ -153,6 +154,8 @@ int RunTrain(const Args& args) {
   }
   std::fprintf(stderr, "%zu segments from %zu scenes, %zu features\n", rows->truth.size(),
                rows->scene_names.size(), rows->feature_names.size());
+  options = ResolveMonotoneNames(*options, rows->feature_names);
+  if (!options.ok()) return UsageError("train", options.status().message(), Usage());
 
   nlohmann::json metrics = nlohmann::json::object();
   if (*folds >= 2) {

@@ -6,4 +6,5 @@ affmap_add_test(learning_test
     logreg_plugin_test.cpp
     metrics_test.cpp
     model_file_test.cpp
+    monotone_constraints_test.cpp
   LIBS affmap_learning classifier_logreg classifier_gbt)

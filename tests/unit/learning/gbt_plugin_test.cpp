@@ -59,6 +59,12 @@ double Accuracy(const std::vector<float>& probabilities, const std::vector<uint8
   return static_cast<double>(right) / static_cast<double>(targets.size());
 }
 
+/// The refusal of training two rows of one feature with options; empty when trained.
+std::string TrainingError(const char* options) {
+  RawGbt classifier;
+  return classifier.Train({0, 1}, {0, 1}, 2, 1, 1, options).is_null() ? classifier.error() : "";
+}
+
 TEST(GbtPluginTest, DescriptorIsAClassifierOfThisAbi) {
   const affmap_plugin_descriptor* descriptor = classifier_gbt_descriptor();
   ASSERT_NE(descriptor, nullptr);
@@ -153,6 +159,67 @@ TEST(GbtPluginTest, BagsAverageTheLogOddsOfModelsOneSeedApart) {
   EXPECT_EQ(loaded.Predict(test.features, test.rows, 2, 1), p);
 }
 
+// The stump's data again, with the log-odds made to fall with x. Every split raises them from
+// left to right: at 0.5 the leaves are -0.5 / 0.25 = -2 and 0.5 / 0.75 = +2/3, at 1.5 -2 and
+// +2, at 2.5 -2/3 and +2. So none is allowed and the tree is one leaf of -G / H = 0.
+TEST(GbtPluginTest, AFallingConstraintRefusesEveryRisingSplit) {
+  RawGbt classifier;
+  const std::string options = std::string(kOneStump).insert(1, R"("monotone": [[-1]], )");
+  const json parameters = classifier.Train({0, 1, 2, 3}, {0, 0, 1, 1}, 4, 1, 1, options.c_str());
+  ASSERT_FALSE(parameters.is_null()) << classifier.error();
+  const json& tree = parameters["labels"][0]["trees"][0];
+  EXPECT_EQ(tree["feature"], json({-1}));
+  EXPECT_FLOAT_EQ(tree["value"][0].get<float>(), 0.0f);
+  EXPECT_EQ(parameters["options"]["monotone"], json({{-1}}));
+  const std::string rising = std::string(kOneStump).insert(1, R"("monotone": [[1]], )");
+  const json allowed = classifier.Train({0, 1, 2, 3}, {0, 0, 1, 1}, 4, 1, 1, rising.c_str());
+  ASSERT_FALSE(allowed.is_null()) << classifier.error();
+  EXPECT_FLOAT_EQ(allowed["labels"][0]["trees"][0]["threshold"][0].get<float>(), 1.5f);
+}
+
+// A target true only in the middle of x: free trees rise and fall again; constrained to rise,
+// the whole ensemble (deep trees, many rounds) never falls along x, while the second feature,
+// left free, still shapes the fit.
+TEST(GbtPluginTest, ARisingConstraintHoldsForTheWholeEnsemble) {
+  std::vector<float> x;
+  std::vector<uint8_t> y;
+  for (int i = 0; i < 200; ++i) {
+    const float a = static_cast<float>(i % 50) / 50.0f, b = static_cast<float>(i % 7) / 7.0f;
+    x.insert(x.end(), {a, b});
+    y.push_back(static_cast<uint8_t>(a > 0.3f && a < 0.7f && b > 0.2f));
+  }
+  std::vector<float> grid;
+  for (int i = 0; i <= 100; ++i) grid.insert(grid.end(), {i / 100.0f, 0.5f});
+  const auto falls = [](const std::vector<float>& p) {
+    double largest = 0;
+    for (size_t i = 1; i < p.size(); ++i) largest = std::max<double>(largest, p[i - 1] - p[i]);
+    return largest;
+  };
+  const char* common = R"("num_trees": 60, "max_depth": 6, "row_subsample": 1)";
+  RawGbt free_trees, rising;
+  ASSERT_FALSE(
+      free_trees.Train(x, y, 200, 2, 1, (std::string("{") + common + "}").c_str()).is_null());
+  ASSERT_FALSE(rising
+                   .Train(x, y, 200, 2, 1,
+                          (std::string(R"({"monotone": [[1, 0]], )") + common + "}").c_str())
+                   .is_null())
+      << rising.error();
+  EXPECT_GT(falls(free_trees.Predict(grid, 101, 2, 1)), 0.3);
+  EXPECT_EQ(falls(rising.Predict(grid, 101, 2, 1)), 0.0);
+  const std::vector<float> corners = rising.Predict({0.9f, 0.0f, 0.9f, 0.9f}, 2, 2, 1);
+  EXPECT_LT(corners[0], corners[1]) << "the free feature b must still count";
+}
+
+TEST(GbtPluginTest, MonotoneConstraintsMustFitTheRows) {
+  EXPECT_FALSE(RawGbt(R"({"monotone": [[2]]})").created());
+  EXPECT_FALSE(RawGbt(R"({"monotone": [1, -1]})").created());
+  EXPECT_EQ(TrainingError(R"({"monotone": [[1, 0]]})"),
+            "monotone lists 2 features for label 0, the rows have 1");
+  EXPECT_EQ(TrainingError(R"({"monotone": [[1], [0]]})"),
+            "monotone lists 2 labels, the rows have 1");
+  EXPECT_EQ(TrainingError(R"({"monotone": []})"), "");
+}
+
 TEST(GbtPluginTest, LearnsXorWhichTheLogisticRegressionCannot) {
   const XorData train = MakeXor(50, 0.2f);
   const XorData test = MakeXor(9, 0.15f);
@@ -222,11 +289,10 @@ TEST(GbtPluginTest, OptionsAreCheckedByName) {
   EXPECT_FALSE(RawGbt(R"({"positive_weight": 0})").created());
   EXPECT_FALSE(RawGbt(R"({"bags": 0})").created());
   EXPECT_FALSE(RawGbt(R"({"bags": 21})").created());
-  RawGbt classifier;
-  EXPECT_TRUE(classifier.Train({0, 1}, {0, 1}, 2, 1, 1, R"({"max_depth": 13})").is_null());
-  EXPECT_EQ(classifier.error(), "option max_depth must be an integer in [1, 12]");
-  EXPECT_TRUE(classifier.Train({0, 1}, {0, 1}, 2, 1, 1, R"({"learning_rate": 0})").is_null());
-  EXPECT_EQ(classifier.error(), "option learning_rate must be a finite number in (0, 1]");
+  EXPECT_EQ(TrainingError(R"({"max_depth": 13})"),
+            "option max_depth must be an integer in [1, 12]");
+  EXPECT_EQ(TrainingError(R"({"learning_rate": 0})"),
+            "option learning_rate must be a finite number in (0, 1]");
 }
 
 // Without regularisation a split with an empty side would get the leaf 0 / 0: none is taken,
