@@ -27,7 +27,8 @@ struct BoostOptions {
   /// bags cost training time and model size in proportion and remove most of the seed's spread.
   int bags = 1;
   /// Per label, per feature: +1 the label's log-odds may only rise with the feature, -1 only
-  /// fall, 0 free. Labels beyond the list, and empty lists, are free.
+  /// fall, 0 free. Empty: no constraints; otherwise one list per label of one sign per feature
+  /// (the plugin checks this with CheckMonotoneShape before training).
   std::vector<std::vector<int8_t>> monotone;
 };
 

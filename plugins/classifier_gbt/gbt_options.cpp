@@ -49,9 +49,9 @@ OptionReader Count(Integer* (*field)(BoostOptions*), long long low, long long hi
 bool ReadMonotone(const json& value, const std::string& key, BoostOptions* options,
                   std::string* error) {
   const auto refuse = [&] {
-    return classifier::Refuse(error, key +
-                                         " must be an array of arrays of -1, 0 and 1 (one "
-                                         "array per label, one sign per feature)");
+    return classifier::Refuse(error, "option " + key +
+                                         " must be an array of arrays of -1, 0 and 1 (one array "
+                                         "per label, one sign per feature)");
   };
   if (!value.is_array()) return refuse();
   std::vector<std::vector<int8_t>> signs;
@@ -59,10 +59,10 @@ bool ReadMonotone(const json& value, const std::string& key, BoostOptions* optio
     if (!label.is_array()) return refuse();
     std::vector<int8_t>& row = signs.emplace_back();
     for (const json& sign : label) {
-      if (!sign.is_number_integer() || sign.get<long long>() < -1 || sign.get<long long>() > 1) {
-        return refuse();
-      }
-      row.push_back(static_cast<int8_t>(sign.get<int>()));
+      // Compared as a double, so that a huge unsigned number cannot wrap round to -1.
+      const double value = sign.is_number_integer() ? sign.get<double>() : 2.0;
+      if (value != -1.0 && value != 0.0 && value != 1.0) return refuse();
+      row.push_back(static_cast<int8_t>(value));
     }
   }
   options->monotone = std::move(signs);

@@ -31,6 +31,7 @@ struct WeightBounds {
   double lower = -std::numeric_limits<double>::infinity();
   double upper = std::numeric_limits<double>::infinity();
 
+  /// False while no constrained split above the node has narrowed the range.
   bool bounded() const { return std::isfinite(lower) || std::isfinite(upper); }
 };
 
@@ -67,11 +68,14 @@ class TreeGrower {
     return sums;
   }
 
+  /// The column's monotone sign: +1, -1, or 0 when free (or when no list covers it).
   int Constraint(int col) const {
-    return data_.monotone != nullptr && !data_.monotone->empty() ? (*data_.monotone)[col] : 0;
+    const std::vector<int8_t>* signs = data_.monotone;
+    return signs != nullptr && static_cast<size_t>(col) < signs->size() ? (*signs)[col] : 0;
   }
 
-  /// The best split of rows on one column, kept in best when it beats it.
+  /// The best split of rows on one column that keeps the leaf weights within bounds and the
+  /// column's constraint, kept in best when it beats it.
   void ScanColumn(const std::vector<int>& rows, int col, const GradientSums& total,
                   const WeightBounds& bounds, Split* best) {
     const int num_bins = data_.edges->num_bins(col);
@@ -131,7 +135,8 @@ class TreeGrower {
     return static_cast<int>(tree_.nodes.size()) - 1;
   }
 
-  /// Adds the subtree of rows at depth and returns its node index.
+  /// Adds the subtree of rows at depth, its leaf weights within bounds, and returns its node
+  /// index.
   int GrowNode(std::vector<int>& rows, int depth, const WeightBounds& bounds) {
     const GradientSums total = Sum(rows);
     if (depth >= options_.max_depth) return AddLeaf(total, bounds);

@@ -48,12 +48,15 @@ struct TreeTrainingData {
   const std::vector<double>* hessians = nullptr;
   std::vector<int> rows;
   std::vector<int> columns;
-  /// Per feature: +1 the tree's value may only rise with it, -1 only fall, 0 free. Empty: all
-  /// free.
+  /// Per feature: +1 the tree's value may only rise with it, -1 only fall, 0 free. nullptr or
+  /// empty: all free.
   const std::vector<int8_t>* monotone = nullptr;
 };
 
-/// Grows one tree depth-first, choosing at each node the split of largest second-order gain.
+/// Grows one tree depth-first, choosing at each node the split of largest second-order gain
+/// among those data.monotone allows: a split on a constrained feature must order its children's
+/// weights that way, and every leaf below it then stays on its side of their midpoint, so the
+/// tree's value is monotone in that feature.
 RegressionTree GrowTree(const TreeTrainingData& data, const TreeOptions& options);
 
 }  // namespace affmap::gbt

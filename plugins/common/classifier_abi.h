@@ -7,7 +7,7 @@
 //     static bool ParseOptions(const nlohmann::json& object, const Options& base, Options* out,
 //                              std::string* error);            // unknown keys are errors
 //     static bool CheckShape(const Options& o, size_t cols, size_t num_labels,
-//                            std::string* error);  // options that name features or labels
+//                            std::string* error);  // options sized by the features or labels
 //     static Model Train(const RowMajorFloats& x, const RowMajorTargets& y, const Options& o);
 //     static Eigen::MatrixXf Predict(const Model& m, const RowMajorFloats& x);  // rows x labels
 //     static nlohmann::json ToJson(const Model& m);

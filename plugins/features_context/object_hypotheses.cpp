@@ -807,13 +807,14 @@ HypothesisConfig HypothesisConfigFromJson(const nlohmann::json& j) {
     return it->template get<decltype(fallback)>();
   };
   for (const ConfigLength& length : kConfigLengths) {
-    float& value = config.*length.field;
-    value = number(length.key, value);
+    // Read as a double and checked before narrowing: 1e40 is refused, not made infinite.
+    const double value = number(length.key, static_cast<double>(config.*length.field));
     if (!(value >= length.min_m && value <= length.max_m)) {
       throw std::invalid_argument(std::string(length.key) + " must be in [" +
                                   FormatNumber(length.min_m) + ", " + FormatNumber(length.max_m) +
                                   "]");
     }
+    config.*length.field = static_cast<float>(value);
   }
   config.threads = number("threads", config.threads);
   if (config.threads < 1 || config.threads > 16) {

@@ -100,7 +100,8 @@ struct ViewHypotheses {
 /// The grouping's tuning from the context plugin's config JSON: threads in [1, 16] and the
 /// lengths voxel_m, floor_max_z_m, wall_min_top_z_m, wall_min_span_z_m, wall_min_length_m,
 /// surface_under_surface_m and above_search_m, each in its own range; other keys are left to the
-/// caller. Throws std::invalid_argument naming the key and its range on a bad value.
+/// caller. Throws std::invalid_argument naming the key (and its range, for a number outside it)
+/// on a bad value.
 HypothesisConfig HypothesisConfigFromJson(const nlohmann::json& config);
 
 /// Training rows of the learned grouping from one labelled view.

@@ -1,5 +1,6 @@
 // Models and training jobs.
 #include <charconv>
+#include <utility>
 
 // Eigen (through the service) must come before httplib.h, whose <resolv.h> defines _res.
 #include "api/api_server.h"
@@ -83,7 +84,7 @@ void ApiServer::RegisterModelRoutes() {
     if (Failed(res, body.status())) return;
     auto request = TrainRequestOf(*body);
     if (Failed(res, request.status())) return;
-    auto job_id = service_.StartTraining(*request);
+    auto job_id = service_.StartTraining(std::move(*request));
     if (Failed(res, job_id.status())) return;
     auto job = service_.GetJob(*job_id);
     if (Failed(res, job.status())) return;

@@ -18,7 +18,7 @@ constexpr std::string_view kPushDirections[] = {"front", "back", "left", "right"
 Result<json> ToPositions(const json& by_name, const std::vector<std::string>& feature_names,
                          bool skip_missing) {
   if (!by_name.is_object()) {
-    return Status(ErrorCode::kInvalidArgument,
+    return Status(ErrorCode::kInvalidValue,
                   "monotone must be \"physical\", \"none\", an object {label: {feature: sign}} "
                   "or the classifier's arrays");
   }
@@ -29,24 +29,25 @@ Result<json> ToPositions(const json& by_name, const std::vector<std::string>& fe
   for (const auto& [label_name, features] : by_name.items()) {
     const auto label = LabelIndexOf(label_name);
     if (!label)
-      return Status(ErrorCode::kInvalidArgument, "monotone: unknown label '" + label_name + "'");
+      return Status(ErrorCode::kInvalidValue, "monotone: unknown label '" + label_name + "'");
     if (!features.is_object()) {
-      return Status(ErrorCode::kInvalidArgument,
+      return Status(ErrorCode::kInvalidValue,
                     "monotone." + label_name + " must be an object {feature: sign}");
     }
     for (const auto& [feature, sign] : features.items()) {
       const auto found = std::find(feature_names.begin(), feature_names.end(), feature);
       if (found == feature_names.end()) {
         if (skip_missing) continue;
-        return Status(ErrorCode::kInvalidArgument,
+        return Status(ErrorCode::kInvalidValue,
                       "monotone." + label_name + ": no feature named '" + feature + "'");
       }
-      if (!sign.is_number_integer() ||
-          (sign.get<long long>() != 1 && sign.get<long long>() != -1)) {
-        return Status(ErrorCode::kInvalidArgument,
+      // Compared as a double, so that a huge unsigned number cannot wrap round to -1.
+      const double value = sign.is_number_integer() ? sign.get<double>() : 0.0;
+      if (value != 1.0 && value != -1.0) {
+        return Status(ErrorCode::kInvalidValue,
                       "monotone." + label_name + "." + feature + " must be 1 or -1");
       }
-      positions[*label][found - feature_names.begin()] = sign.get<int>();
+      positions[*label][found - feature_names.begin()] = static_cast<int>(value);
     }
   }
   return positions;
@@ -59,8 +60,8 @@ json PhysicalMonotoneConstraints() {
   for (int label = kPushableForward; label <= kPushableRight; ++label) {
     const std::string direction(kPushDirections[label]);
     json& push = constraints[std::string(kLabelNames[label])];
-    for (const char* blocking :
-         {"push_log_hits_", "push_log_hits_above_", "slab_log_hits_", "prism_log_hits_"}) {
+    for (const char* blocking : {"push_log_hits_", "push_log_hits_above_", "slab_log_hits_",
+                                 "prism_log_hits_", "occupancy_level_", "occupancy_above_"}) {
       push[blocking + direction] = -1;
     }
     push["push_free_" + direction] = 1;
@@ -87,6 +88,12 @@ Result<json> ResolveMonotoneNames(const json& options,
   if (!positions.ok()) return positions.status();
   resolved["monotone"] = *positions;
   return resolved;
+}
+
+Result<json> ResolveTrainingOptions(const std::string& classifier_name, const json& options,
+                                    const std::vector<std::string>& feature_names) {
+  if (classifier_name != "classifier_gbt") return options;
+  return ResolveMonotoneNames(options, feature_names);
 }
 
 }  // namespace affmap

@@ -86,11 +86,14 @@ Result<int64_t> AffmapService::StartTraining(TrainRequest request) {
                   "no classifier plugin named '" + request.classifier +
                       "' (classifier_logreg and classifier_gbt are built in)");
   }
-  auto resolved = ResolveMonotoneNames(request.options, FeatureNames());
-  if (!resolved.ok()) return Status(ErrorCode::kInvalidValue, resolved.status().message());
+  auto resolved = ResolveTrainingOptions(request.classifier, request.options, FeatureNames());
+  if (!resolved.ok()) return resolved.status();
   request.options = *resolved;
+  // Options sized by the features are checked on rows of the real width, others on one column
+  // (a cheaper trial fit).
+  const size_t trial_cols = request.options.contains("monotone") ? FeatureNames().size() : 1;
   if (Status checked = CheckTrainingOptions(runtime_->Classifier(request.classifier),
-                                            request.options, FeatureNames().size());
+                                            request.options, trial_cols);
       !checked.ok()) {
     return checked;
   }

@@ -142,6 +142,8 @@ int RunTrain(const Args& args) {
   const PipelineConfig config = *loaded_config;
   auto extractor = BuiltinFeatureExtractor(config);
   if (!extractor.ok()) return Failure("train", extractor.status());
+  options = ResolveTrainingOptions(classifier_name, *options, extractor->feature_names());
+  if (!options.ok()) return UsageError("train", options.status().message(), Usage());
   auto rows = BuildLabelledRows(*scored_folders, *extractor, config, std::cerr);
   if (!rows.ok()) return Failure("train", rows.status());
   if (!train_folders->empty()) {
@@ -154,8 +156,6 @@ int RunTrain(const Args& args) {
   }
   std::fprintf(stderr, "%zu segments from %zu scenes, %zu features\n", rows->truth.size(),
                rows->scene_names.size(), rows->feature_names.size());
-  options = ResolveMonotoneNames(*options, rows->feature_names);
-  if (!options.ok()) return UsageError("train", options.status().message(), Usage());
 
   nlohmann::json metrics = nlohmann::json::object();
   if (*folds >= 2) {

@@ -208,6 +208,16 @@ TEST(GbtPluginTest, ARisingConstraintHoldsForTheWholeEnsemble) {
   EXPECT_EQ(falls(rising.Predict(grid, 101, 2, 1)), 0.0);
   const std::vector<float> corners = rising.Predict({0.9f, 0.0f, 0.9f, 0.9f}, 2, 2, 1);
   EXPECT_LT(corners[0], corners[1]) << "the free feature b must still count";
+  // Constrained to fall, the mirror image: it never rises along x.
+  RawGbt falling, loaded;
+  const json parameters = falling.Train(
+      x, y, 200, 2, 1, (std::string(R"({"monotone": [[-1, 0]], )") + common + "}").c_str());
+  ASSERT_FALSE(parameters.is_null()) << falling.error();
+  std::vector<float> p = falling.Predict(grid, 101, 2, 1);
+  std::reverse(p.begin(), p.end());
+  EXPECT_EQ(falls(p), 0.0);
+  ASSERT_TRUE(loaded.Load(parameters)) << loaded.error();
+  EXPECT_EQ(loaded.Predict(grid, 101, 2, 1), falling.Predict(grid, 101, 2, 1));
 }
 
 TEST(GbtPluginTest, MonotoneConstraintsMustFitTheRows) {

@@ -39,6 +39,9 @@ TEST(MonotoneConstraintsTest, ThePhysicalSetTakesTheFeaturesTheLayoutHas) {
   const json physical = PhysicalMonotoneConstraints();
   EXPECT_EQ(physical["pushable_backward"]["prism_log_hits_back"], -1);
   EXPECT_EQ(physical["pushable_right"]["push_free_right"], 1);
+  EXPECT_EQ(physical["pushable_left"]["occupancy_level_left"], -1);
+  EXPECT_EQ(physical["pushable_left"]["occupancy_above_left"], -1);
+  EXPECT_FALSE(physical["pushable_left"].contains("occupancy_below_left"));  // a supporter
 }
 
 TEST(MonotoneConstraintsTest, NoneArraysAndOtherOptionsPass) {

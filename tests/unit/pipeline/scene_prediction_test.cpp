@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -10,6 +11,7 @@
 
 #include "generated_scene.h"
 #include "learning/metrics.h"
+#include "learning/monotone_constraints.h"
 #include "pipeline/labelled_rows.h"
 
 namespace affmap {
@@ -76,6 +78,24 @@ TEST(ScenePredictionTest, DefaultModelPredictsAGeneratedScene) {
   EXPECT_GT(table->average_weighted.precision, 0.80);
   EXPECT_GT(table->average_weighted.recall, 0.80);
   fs::remove_all(scene.folder.parent_path());
+}
+
+// The physical set leaves out features the layout lacks, so a renamed feature would drop out
+// of it silently: every name it gives must be one of the built-in plugins'.
+TEST(ScenePredictionTest, ThePhysicalMonotoneSetNamesBuiltInFeatures) {
+  auto extractor = BuiltinFeatureExtractor(ScenePredictionOptions{}.pipeline);
+  ASSERT_TRUE(extractor.ok()) << extractor.status().message();
+  const auto& names = extractor->feature_names();
+  size_t constrained = 0;
+  const nlohmann::json physical = PhysicalMonotoneConstraints();
+  for (const auto& [label, features] : physical.items()) {
+    for (const auto& [feature, sign] : features.items()) {
+      EXPECT_NE(std::find(names.begin(), names.end(), feature), names.end())
+          << label << ": " << feature;
+      ++constrained;
+    }
+  }
+  EXPECT_EQ(constrained, 4u * 9u + 3u);
 }
 
 TEST(ScenePredictionTest, RowsOfScenesLabelledForDifferentProfilesAreRefused) {
