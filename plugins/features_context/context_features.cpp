@@ -20,11 +20,14 @@
 // HypothesisConfig; HypothesisConfigFromJson checks their ranges); "grouping": "learned" (the
 // default: the rules' hypotheses refined by the pair model, see segment_pairs.h) or "rules"; and
 // "grouping_model_file": a model `affmap train-grouping` wrote, instead of the compiled-in one
-// (a relative path is taken from the working directory).
+// (a relative path is taken from the working directory). Any other key is refused by name.
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
+#include <string>
+#include <vector>
 
 #include "feature_plugin.h"
 #include "grouping_model.h"
@@ -40,10 +43,24 @@ constexpr const char* kRuleNames[] = {"pushable_forward", "pushable_backward", "
 // forward, backward, left, right in the label order.
 constexpr int kPushEvidenceOfLabel[] = {0, 2, 1, 3};
 
+/// Throws std::invalid_argument naming the first key of config the plugin does not read (a
+/// misspelt length would otherwise be left at its default without a word).
+void RefuseUnknownKeys(const nlohmann::json& config) {
+  if (!config.is_object()) throw std::invalid_argument("the config must be a JSON object");
+  std::vector<std::string> known = HypothesisConfigKeys();
+  known.insert(known.end(), {"grouping", "grouping_model_file"});
+  for (const auto& [key, value] : config.items()) {
+    if (std::find(known.begin(), known.end(), key) == known.end()) {
+      throw std::invalid_argument("unknown features_context key '" + key + "'");
+    }
+  }
+}
+
 class ContextFeatures {
  public:
   explicit ContextFeatures(const std::string& config_json) {
     const auto j = nlohmann::json::parse(config_json);
+    RefuseUnknownKeys(j);
     config_ = HypothesisConfigFromJson(j);
     const std::string grouping = j.value("grouping", std::string("learned"));
     if (grouping == "learned") {

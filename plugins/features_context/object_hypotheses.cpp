@@ -798,6 +798,12 @@ std::string FormatNumber(float value) {
 
 }  // namespace
 
+std::vector<std::string> HypothesisConfigKeys() {
+  std::vector<std::string> keys = {"threads"};
+  for (const ConfigLength& length : kConfigLengths) keys.push_back(length.key);
+  return keys;
+}
+
 HypothesisConfig HypothesisConfigFromJson(const nlohmann::json& j) {
   HypothesisConfig config;
   const auto number = [&j](const char* key, auto fallback) {

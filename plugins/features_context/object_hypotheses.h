@@ -6,6 +6,7 @@
 #include <Eigen/Core>
 #include <array>
 #include <nlohmann/json_fwd.hpp>
+#include <string>
 #include <vector>
 
 #include "segment_geometry.h"
@@ -103,6 +104,8 @@ struct ViewHypotheses {
 /// caller. Throws std::invalid_argument naming the key (and its range, for a number outside it)
 /// on a bad value.
 HypothesisConfig HypothesisConfigFromJson(const nlohmann::json& config);
+/// The keys HypothesisConfigFromJson reads.
+std::vector<std::string> HypothesisConfigKeys();
 
 /// Training rows of the learned grouping from one labelled view.
 struct GroupingPairRows {

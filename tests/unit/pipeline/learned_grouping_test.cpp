@@ -158,7 +158,7 @@ TEST(ContextPluginTest, TheGroupingOptionIsLearnedRulesOrAnError) {
   }
   for (const char* bad : {R"({"grouping": "magic"})", R"({"grouping_model_file": "/nonexistent"})",
                           R"({"voxel_m": "fine"})", R"({"wall_min_length_m": 0.1})",
-                          R"({"surface_under_surface_m": -1})"}) {
+                          R"({"surface_under_surface_m": -1})", R"({"wall_min_lenght_m": 2})"}) {
     FeatureExtractor extractor;
     const Status refused = extractor.Add(features_context_descriptor(), bad);
     EXPECT_FALSE(refused.ok()) << bad;
