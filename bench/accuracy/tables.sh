@@ -6,7 +6,7 @@
 # to OUT/<row>.<lr|gbt>.log, its model to OUT/<row>.<lr|gbt>.json.
 #
 # Usage: bench/accuracy/tables.sh [--affmap BIN] [--shared DIR] [--out DIR]
-#                                 [--lr-options JSON] [--gbt-options JSON]
+#                                 [--lr-options JSON] [--gbt-options JSON] [--prior training|scored]
 #   --affmap       the affmap binary (default: build/bin/affmap of this checkout)
 #   --shared       the folder holding data/synthetic-office and data/mosd-affordance
 #                  (default: ../shared beside this checkout)
@@ -14,6 +14,8 @@
 #                  made again unless an earlier run completed it
 #   --lr-options, --gbt-options   one classifier's --options for every row that trains, e.g.
 #                  '{"positive_weight": 0.8}' (default: {}, the classifier's defaults)
+#   --prior        affmap train's --prior for every row that trains (default: training); it
+#                  changes only the rows with --also-train
 # Reads ../shared/data (labelled scenes that are not in the repository). The 60 generated scenes
 # are made once, in OUT/train (affmap synth --seeds 1-60). About 10 minutes on 2 cores: the two
 # classifiers' rows run side by side.
@@ -26,11 +28,12 @@ shared="$root/../shared"
 out="$root/out/accuracy"
 lr_options="{}"
 gbt_options="{}"
-usage() { sed -n '8,16s/^# \{0,1\}//p' "$0"; }
+prior="training"
+usage() { sed -n '8,18s/^# \{0,1\}//p' "$0"; }
 while (($#)); do
   case "$1" in
     -h | --help) usage; exit 0 ;;
-    --affmap | --shared | --out | --lr-options | --gbt-options) ;;
+    --affmap | --shared | --out | --lr-options | --gbt-options | --prior) ;;
     *) echo "tables.sh: unknown argument $1" >&2; usage >&2; exit 2 ;;
   esac
   if (($# < 2)) || [[ "$2" == --* ]]; then echo "tables.sh: $1 needs a value" >&2; exit 2; fi
@@ -40,6 +43,7 @@ while (($#)); do
     --out) out="$2" ;;
     --lr-options) lr_options="$2" ;;
     --gbt-options) gbt_options="$2" ;;
+    --prior) prior="$2" ;;
   esac
   shift 2
 done
@@ -86,7 +90,7 @@ run_rows() {
   for name in "${rows[@]}"; do
     row_command "$name" "$short" args
     if [[ "${args[0]}" == train ]]; then
-      args+=(--folds 4 --classifier "$plugin" --options "$options")
+      args+=(--folds 4 --classifier "$plugin" --options "$options" --prior "$prior")
     fi
     "$affmap" "${args[@]}" >"$out/$name.$short.txt" 2>"$out/$name.$short.log"
   done
@@ -120,4 +124,4 @@ for name in "${rows[@]}"; do
   gbt_weighted=$(average "$name" gbt 1)
   echo "| $name | $lr | $gbt | $gbt_weighted |"
 done
-echo "(options: logistic regression $lr_options, boosted trees $gbt_options)"
+echo "(options: logistic regression $lr_options, boosted trees $gbt_options; prior $prior)"

@@ -54,6 +54,10 @@ Result<TrainRequest> TrainRequestOf(const nlohmann::json& body) {
     request.options["l2"] = 1.0;  // the API's default
   }
   request.classifier = body.value("classifier", request.classifier);
+  // The schema allows only these two.
+  if (body.value("prior", std::string("training")) == "scored") {
+    request.prior = PriorSource::kScoredRows;
+  }
   request.activate = body.value("activate", false);
   return request;
 }
@@ -63,8 +67,10 @@ nlohmann::json FullModelJson(const store::ModelRecord& record, const AffmapServi
   json["feature_names"] = nlohmann::json::array();
   json["training_options"] = nullptr;
   json["pipeline_differences"] = nlohmann::json::array();
+  json["log_odds_offsets"] = LogOddsOffsets{};
   if (auto file = ParseModelFile(record.model_json); file.ok()) {
     json["feature_names"] = file->feature_names;
+    json["log_odds_offsets"] = file->log_odds_offsets;
     json["pipeline_differences"] = service.PipelineDifferencesOf(*file);
     // Both built-in classifiers record their options there; another plugin may not.
     const auto options = file->parameters.find("options");

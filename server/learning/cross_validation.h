@@ -9,6 +9,7 @@
 #include "core/labels.h"
 #include "core/status.h"
 #include "learning/metrics.h"
+#include "learning/prior_correction.h"
 #include "sdk/affmap_plugin.h"
 
 namespace affmap {
@@ -34,10 +35,12 @@ struct CrossValidationResult {
 /// Trains one fresh classifier instance per fold (descriptor, options as its training options)
 /// on the other folds and the train-only rows, and predicts the held-out fold. features is rows x
 /// cols; targets and group_of_row (e.g. scene index, negative for train-only rows) have one entry
-/// per row.
+/// per row. With PriorSource::kScoredRows each fold's output is shifted to the label frequencies
+/// of that fold's scored training rows (ScoredPriorOffsets), as the final model's would be.
 Result<CrossValidationResult> CrossValidate(
     const Eigen::MatrixXf& features, const std::vector<LabelTruth>& targets,
     const std::vector<int>& group_of_row, int num_folds, const affmap_plugin_descriptor* classifier,
-    const nlohmann::json& options = nlohmann::json::object());
+    const nlohmann::json& options = nlohmann::json::object(),
+    PriorSource prior = PriorSource::kTrainingRows);
 
 }  // namespace affmap

@@ -1,6 +1,8 @@
 #include "learning/model_file.h"
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <ctime>
 #include <fstream>
 #include <set>
@@ -146,6 +148,22 @@ Status ReadResults(const json& j, ModelFile* model) {
   return Status::Ok();
 }
 
+Status ReadLogOddsOffsets(const json& j, ModelFile* model) {
+  if (!j.contains("log_odds_offsets")) return Status::Ok();
+  const json& offsets = j.at("log_odds_offsets");
+  const auto finite = [](const json& value) {
+    return value.is_number() && std::isfinite(value.get<double>());
+  };
+  if (!offsets.is_array() || offsets.size() != kNumLabels ||
+      !std::all_of(offsets.begin(), offsets.end(), finite)) {
+    return MissingOrMistyped("log_odds_offsets", "an array of 6 finite numbers");
+  }
+  for (int label = 0; label < kNumLabels; ++label) {
+    model->log_odds_offsets[label] = offsets[label].get<double>();
+  }
+  return Status::Ok();
+}
+
 }  // namespace
 
 nlohmann::json ModelFileToJson(const ModelFile& model) {
@@ -162,13 +180,15 @@ nlohmann::json ModelFileToJson(const ModelFile& model) {
             {"created_at", model.training.created_at}}},
           {"metrics", model.metrics},
           {"parameters", model.parameters},
+          {"log_odds_offsets", model.log_odds_offsets},
           {"pipeline", model.pipeline}};
 }
 
 Result<ModelFile> ModelFileFromJson(const nlohmann::json& model_json) {
   if (Status status = CheckFormat(model_json); !status.ok()) return status;
   ModelFile model;
-  for (auto read : {&ReadClassifier, &ReadLayout, &ReadProfileAndEntropy, &ReadResults}) {
+  for (auto read :
+       {&ReadClassifier, &ReadLayout, &ReadProfileAndEntropy, &ReadResults, &ReadLogOddsOffsets}) {
     if (Status status = read(model_json, &model); !status.ok()) return status;
   }
   if (Status status = ReadTraining(model_json, &model.training); !status.ok()) return status;

@@ -28,7 +28,9 @@ Result<AffordanceModel> AffordanceModel::Create(ModelFile model,
 Result<std::vector<LabelProbabilities>> AffordanceModel::Predict(
     const Eigen::MatrixXf& features) const {
   if (features.rows() == 0) return std::vector<LabelProbabilities>();
-  return classifier_.Predict(features);
+  auto probabilities = classifier_.Predict(features);
+  if (probabilities.ok()) ApplyLogOddsOffsets(file_.log_odds_offsets, &*probabilities);
+  return probabilities;
 }
 
 Result<ModelFile> EmbeddedDefaultModel() {

@@ -19,7 +19,8 @@ class AffordanceModel {
   /// The classifier is the given plugin, or the built-in one the model names when null.
   static Result<AffordanceModel> Create(ModelFile model, const std::vector<std::string>& feature_names,
                                         const affmap_plugin_descriptor* classifier = nullptr);
-  /// Probabilities of the six labels per row.
+  /// Probabilities of the six labels per row: the classifier's, shifted by the model file's
+  /// log_odds_offsets.
   Result<std::vector<LabelProbabilities>> Predict(const Eigen::MatrixXf& features) const;
   const ModelFile& file() const { return file_; }
 

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "grouping/kmeans_tree.h"
+#include "learning/prior_correction.h"
 #include "service/map_state.h"
 #include "service/model_swap_gate.h"
 #include "service/pipeline_runtime.h"
@@ -65,6 +66,9 @@ struct TrainRequest {
   /// included), checked by the plugin before any job starts.
   nlohmann::json options = nlohmann::json::object();
   std::string classifier = "classifier_logreg";  ///< the classifier plugin to train
+  /// kScoredRows: the model's prior is that of the labelled scans when the generated scenes
+  /// only train (prior_correction.h).
+  PriorSource prior = PriorSource::kTrainingRows;
   bool activate = false;
 };
 

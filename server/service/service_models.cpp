@@ -101,13 +101,15 @@ Result<int64_t> AffmapService::StartTraining(TrainRequest request) {
   job.kind = "train";
   job.state = "queued";
   job.message = "waiting for the training worker";
-  job.params_json = nlohmann::json{{"name", request.name},
-                                   {"maps", request.maps},
-                                   {"folds", request.folds},
-                                   {"options", request.options},
-                                   {"classifier", request.classifier},
-                                   {"activate", request.activate}}
-                        .dump();
+  job.params_json =
+      nlohmann::json{{"name", request.name},
+                     {"maps", request.maps},
+                     {"folds", request.folds},
+                     {"options", request.options},
+                     {"classifier", request.classifier},
+                     {"prior", request.prior == PriorSource::kScoredRows ? "scored" : "training"},
+                     {"activate", request.activate}}
+          .dump();
   job.created_at = job.updated_at = store::NowRfc3339();
   auto id = store_->InsertJob(job);
   if (!id.ok()) return id.status();
@@ -207,7 +209,7 @@ void AffmapService::RunTraining(int64_t job_id, TrainRequest request) {
   if (request.folds >= 2 && static_cast<int>(groups.size()) >= request.folds) {
     UpdateJob(job, "running", 0.6, "cross-validating");
     auto cv = CrossValidate(features, rows.truth, rows.group, request.folds,
-                            runtime_->Classifier(request.classifier), options);
+                            runtime_->Classifier(request.classifier), options, request.prior);
     if (!cv.ok()) return fail(cv.status());
     table2 = Table2ToJson(cv->table);
   }
@@ -227,6 +229,9 @@ void AffmapService::RunTraining(int64_t job_id, TrainRequest request) {
   file.training.created_at = CurrentUtcTimestamp();
   file.parameters = classifier->parameters();
   file.pipeline = runtime_->pipeline_record();
+  if (request.prior == PriorSource::kScoredRows) {
+    file.log_odds_offsets = ScoredPriorOffsets(rows.truth, rows.group);
+  }
   if (!table2.is_null()) file.metrics = {{"cross_validation", table2}, {"folds", request.folds}};
   store::ModelRecord record;
   record.name = request.name.empty() ? "model of job " + std::to_string(job_id) : request.name;

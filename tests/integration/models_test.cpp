@@ -68,6 +68,8 @@ TEST_F(ModelsTest, BadTrainingRequests) {
   EXPECT_TRUE(IsError(PostModel(R"({"synthetic_seeds": "1", "classifier": "Bad Name"})"), 400,
                       "bad_request"));
   EXPECT_TRUE(IsError(PostModel(R"({"synthetic_seeds": "1", "options": 5})"), 400, "bad_request"));
+  EXPECT_TRUE(
+      IsError(PostModel(R"({"synthetic_seeds": "1", "prior": "median"})"), 400, "bad_request"));
   // The plugin judges its own options before any job starts, naming the key.
   auto bad_weight = PostModel(
       R"({"synthetic_seeds": "1", "classifier": "classifier_gbt", "options": {"positive_weight": 0}})");
@@ -92,7 +94,7 @@ TEST_F(ModelsTest, TrainsAndActivatesTheBoostedTreesClassifier) {
   auto post = PostModel(
       R"({"name": "trees", "synthetic_seeds": "3", "folds": 2, "classifier": "classifier_gbt",
           "options": {"num_trees": 40, "positive_weight": 0.7, "monotone": "physical"},
-          "activate": true})");
+          "prior": "scored", "activate": true})");
   ASSERT_TRUE(IsJson(post, 202, "job_accepted.schema.json"));
   const json done = WaitForJob(BodyJson(post)["job"]["id"]);
   ASSERT_EQ(done["state"], "succeeded") << done.dump();
@@ -104,6 +106,8 @@ TEST_F(ModelsTest, TrainsAndActivatesTheBoostedTreesClassifier) {
   EXPECT_EQ(model["training_options"]["positive_weight"], 0.7) << model.dump();
   EXPECT_EQ(model["training_options"]["monotone"].size(), 6u) << model.dump();
   EXPECT_EQ(model["pipeline_differences"], json::array()) << model.dump();
+  // No labelled scans: the generated scenes are the scored rows, so there is nothing to shift.
+  EXPECT_EQ(model["log_odds_offsets"], json::array({0.0, 0.0, 0.0, 0.0, 0.0, 0.0})) << model.dump();
   const json segments = UploadBoxScene("trees");
   ASSERT_FALSE(segments["segments"].empty());
   const json models = BodyJson(client_->Get("/v1/models"));

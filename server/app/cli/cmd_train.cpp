@@ -22,12 +22,16 @@ std::string Usage() {
   return "affmap train --scenes DIR... --out MODEL [--folds K] [--also-train DIR...] "
          "[--classifier " +
          BuiltinClassifierNames("|") +
-         "] [--l2 LAMBDA] [--options JSON] [--rows-csv FILE] [--config FILE]\n"
+         "] [--l2 LAMBDA] [--options JSON] [--prior training|scored] [--rows-csv FILE] "
+         "[--config FILE]\n"
          "  --also-train: scenes every fold trains on and none is scored on (generated scenes, "
          "say); the model trains on them too\n"
          "  --l2: the weights' L2 penalty (logistic regression) or the leaf values' (boosted "
          "trees)\n"
-         "  --options: the classifier's own training options, a JSON object (--l2 on top)";
+         "  --options: the classifier's own training options, a JSON object (--l2 on top)\n"
+         "  --prior: the label frequencies the model predicts with: of every training row "
+         "(default) or of the --scenes rows alone (shifting the log-odds of the mix with "
+         "--also-train)";
 }
 
 /// The classifier's training options: --options (a JSON object), then --l2 on top.
@@ -48,6 +52,15 @@ Result<nlohmann::json> TrainingOptions(const ParsedArgs& parsed) {
     options["l2"] = l2;
   }
   return options;
+}
+
+/// --prior: "training" (the default) or "scored".
+Result<PriorSource> PriorSourceOf(const ParsedArgs& parsed) {
+  const std::string text = parsed.value("prior").value_or("training");
+  if (text == "training") return PriorSource::kTrainingRows;
+  if (text == "scored") return PriorSource::kScoredRows;
+  return Status(ErrorCode::kInvalidArgument,
+                "--prior must be training or scored, not '" + text + "'");
 }
 
 /// An error naming a scene folder given both to --scenes and to --also-train: its rows would be
@@ -112,7 +125,7 @@ Status WriteRowsCsv(const std::string& path, const LabelledRows& rows,
 
 int RunTrain(const Args& args) {
   auto parsed = ParsedArgs::Parse(args, {"scenes", "out", "folds", "also-train", "classifier", "l2",
-                                         "options", "rows-csv", "config"});
+                                         "options", "prior", "rows-csv", "config"});
   if (!parsed.ok()) return UsageError("train", parsed.status().message(), Usage());
   const auto scenes = parsed->values("scenes");
   const auto out = parsed->value("out");
@@ -122,6 +135,8 @@ int RunTrain(const Args& args) {
   if (!folds.ok()) return UsageError("train", folds.status().message(), Usage());
   auto options = TrainingOptions(*parsed);
   if (!options.ok()) return UsageError("train", options.status().message(), Usage());
+  const auto prior = PriorSourceOf(*parsed);
+  if (!prior.ok()) return UsageError("train", prior.status().message(), Usage());
   const std::string classifier_name =
       parsed->value("classifier").value_or(DefaultClassifierDescriptor()->name);
   const affmap_plugin_descriptor* descriptor = BuiltinClassifierDescriptor(classifier_name);
@@ -160,7 +175,7 @@ int RunTrain(const Args& args) {
   nlohmann::json metrics = nlohmann::json::object();
   if (*folds >= 2) {
     auto cv = CrossValidate(rows->features, rows->truth, rows->group, static_cast<int>(*folds),
-                            descriptor, *options);
+                            descriptor, *options, *prior);
     if (!cv.ok()) return Failure("train", cv.status());
     std::printf("Table II: %lld-fold cross-validation by scene, %zu segments\n%s\n", *folds,
                 cv->table.segments, FormatTable2(cv->table).c_str());
@@ -179,6 +194,9 @@ int RunTrain(const Args& args) {
   }
   ModelFile model = DescribeModel(*rows, *classifier, config);
   model.metrics = metrics;
+  if (*prior == PriorSource::kScoredRows) {
+    model.log_odds_offsets = ScoredPriorOffsets(rows->truth, rows->group);
+  }
   if (Status saved = SaveModelFile(model, *out); !saved.ok()) return Failure("train", saved);
   std::fprintf(stderr, "model written to %s\n", out->c_str());
   return 0;

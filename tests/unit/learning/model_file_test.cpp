@@ -20,6 +20,7 @@ ModelFile SampleModel() {
   model.metrics = {{"average", {{"precision", 0.8}}}};
   model.parameters = {{"model", "logistic_regression"}, {"labels", {1, 2, 3}}};
   model.pipeline = {{"features_context", {{"grouping", "rules"}}}};
+  model.log_odds_offsets = {0.25, -0.5, 0, 0, 1.5, -2};
   return model;
 }
 
@@ -37,6 +38,7 @@ void ExpectSameModel(const ModelFile& a, const ModelFile& b) {
   EXPECT_EQ(a.metrics, b.metrics);
   EXPECT_EQ(a.parameters, b.parameters);
   EXPECT_EQ(a.pipeline, b.pipeline);
+  EXPECT_EQ(a.log_odds_offsets, b.log_odds_offsets);
 }
 
 TEST(ModelFileTest, StringRoundTripKeepsEverything) {
@@ -60,6 +62,20 @@ TEST(ModelFileTest, AFileWithoutAPipelineRecordReadsAsEmptyAndABadOneIsRefused) 
   EXPECT_TRUE(older->pipeline.empty());
   json["pipeline"] = "rules";
   EXPECT_EQ(ModelFileFromJson(json).status().message(), "model file: pipeline must be an object");
+}
+
+TEST(ModelFileTest, OffsetsAreZeroInOlderFilesAndMustBeSixFiniteNumbers) {
+  nlohmann::json json = ModelFileToJson(SampleModel());
+  json.erase("log_odds_offsets");
+  auto older = ModelFileFromJson(json);
+  ASSERT_TRUE(older.ok()) << older.status().ToString();
+  EXPECT_EQ(older->log_odds_offsets, LogOddsOffsets{});
+  const std::string expected = "model file: log_odds_offsets must be an array of 6 finite numbers";
+  for (const nlohmann::json& bad :
+       {nlohmann::json{0, 0, 0, 0, 0}, nlohmann::json{0, 0, 0, 0, 0, "1"}, nlohmann::json(0.5)}) {
+    json["log_odds_offsets"] = bad;
+    EXPECT_EQ(ModelFileFromJson(json).status().message(), expected) << bad.dump();
+  }
 }
 
 TEST(ModelFileTest, FileRoundTripKeepsEverything) {

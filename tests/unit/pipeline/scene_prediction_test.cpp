@@ -223,6 +223,34 @@ TEST(ScenePredictionTest, ATruncatedViewIsNamedOnceInTheError) {
   EXPECT_EQ(message.find(name, name.size()), std::string::npos) << message;
 }
 
+TEST(ScenePredictionTest, TheModelFilesOffsetsShiftEveryLabelsLogOdds) {
+  auto model_file = EmbeddedDefaultModel();
+  ASSERT_TRUE(model_file.ok());
+  const std::vector<std::string> names = model_file->feature_names;
+  // At the standardisation's means every label's probability is that of its intercept: away
+  // from 0 and 1, where float probabilities would saturate.
+  const std::vector<float> means =
+      model_file->parameters.at("standardization").at("mean").get<std::vector<float>>();
+  ASSERT_EQ(means.size(), names.size());
+  const Eigen::MatrixXf rows =
+      Eigen::Map<const Eigen::RowVectorXf>(means.data(), static_cast<Eigen::Index>(means.size()));
+  auto plain = AffordanceModel::Create(*model_file, names);
+  ASSERT_TRUE(plain.ok()) << plain.status().ToString();
+  model_file->log_odds_offsets = {1, -1, 0.5, 0, 2, -2};
+  auto shifted = AffordanceModel::Create(*model_file, names);
+  ASSERT_TRUE(shifted.ok()) << shifted.status().ToString();
+  auto before = plain->Predict(rows), after = shifted->Predict(rows);
+  ASSERT_TRUE(before.ok() && after.ok());
+  const auto log_odds = [](double p) { return std::log(p / (1 - p)); };
+  for (size_t r = 0; r < before->size(); ++r) {
+    for (int label = 0; label < kNumLabels; ++label) {
+      EXPECT_NEAR(log_odds((*after)[r][label]) - log_odds((*before)[r][label]),
+                  model_file->log_odds_offsets[label], 1e-3)
+          << r << " " << label;
+    }
+  }
+}
+
 TEST(ScenePredictionTest, ModelRefusesAnotherFeatureLayout) {
   auto model_file = EmbeddedDefaultModel();
   ASSERT_TRUE(model_file.ok());

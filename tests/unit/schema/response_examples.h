@@ -148,6 +148,7 @@ inline std::vector<ResponseCase> ResponseCases() {
   json model_detail = ModelExample();
   model_detail["feature_names"] = {"height_m", "planarity"};
   model_detail["training_options"] = {{"l2", 1.0}, {"positive_weight", 0.7}};
+  model_detail["log_odds_offsets"] = {0.1, -0.2, 0.0, 0.0, 0.3, 0.0};
   model_detail["pipeline_differences"] = {
       "features_context.grouping: trained with \"rules\", this run uses its default"};
   json failed_job = JobExample();
@@ -310,6 +311,8 @@ inline std::vector<ResponseCase> ResponseCases() {
        "(root): missing required field 'feature_names'"},
       {"model_detail.schema.json", model_detail, "/training_options", json::array(), false,
        "training_options: expected object or null, got array"},
+      {"model_detail.schema.json", model_detail, "/log_odds_offsets", json::array({0.5, 0.5}),
+       false, "log_odds_offsets: expected 6 items, got 2"},
       {"model_detail.schema.json", model_detail, "/pipeline_differences/0", 3, false,
        "pipeline_differences[0]: expected string, got integer"},
       {"model_activated.schema.json",
