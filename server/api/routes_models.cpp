@@ -54,9 +54,10 @@ Result<TrainRequest> TrainRequestOf(const nlohmann::json& body) {
     request.options["l2"] = 1.0;  // the API's default
   }
   request.classifier = body.value("classifier", request.classifier);
-  // The schema allows only these two.
-  if (body.value("prior", std::string("training")) == "scored") {
-    request.prior = PriorSource::kScoredRows;
+  if (body.contains("prior")) {
+    const auto prior = PriorSourceFromName(body["prior"].get<std::string>());
+    if (!prior) return Status(ErrorCode::kInvalidArgument, "prior must be training or scored");
+    request.prior = *prior;
   }
   request.activate = body.value("activate", false);
   return request;

@@ -148,6 +148,7 @@ Status ReadResults(const json& j, ModelFile* model) {
   return Status::Ok();
 }
 
+/// The optional per-label offsets; zeros when the file has none.
 Status ReadLogOddsOffsets(const json& j, ModelFile* model) {
   if (!j.contains("log_odds_offsets")) return Status::Ok();
   const json& offsets = j.at("log_odds_offsets");
@@ -156,7 +157,8 @@ Status ReadLogOddsOffsets(const json& j, ModelFile* model) {
   };
   if (!offsets.is_array() || offsets.size() != kNumLabels ||
       !std::all_of(offsets.begin(), offsets.end(), finite)) {
-    return MissingOrMistyped("log_odds_offsets", "an array of 6 finite numbers");
+    const std::string expected = "an array of " + std::to_string(kNumLabels) + " finite numbers";
+    return MissingOrMistyped("log_odds_offsets", expected.c_str());
   }
   for (int label = 0; label < kNumLabels; ++label) {
     model->log_odds_offsets[label] = offsets[label].get<double>();

@@ -1,7 +1,9 @@
 #include "learning/prior_correction.h"
 
 #include <algorithm>
+#include <cassert>
 #include <cmath>
+#include <nlohmann/json.hpp>
 
 namespace affmap {
 namespace {
@@ -14,10 +16,30 @@ double SmoothedLogOdds(size_t positives, size_t rows) {
 
 }  // namespace
 
+std::optional<PriorSource> PriorSourceFromName(std::string_view name) {
+  if (name == "training") return PriorSource::kTrainingRows;
+  if (name == "scored") return PriorSource::kScoredRows;
+  return std::nullopt;
+}
+
+std::string PriorSourceName(PriorSource source) {
+  return source == PriorSource::kScoredRows ? "scored" : "training";
+}
+
+Status CheckPriorSourceFits(PriorSource source, const nlohmann::json& options) {
+  if (source != PriorSource::kScoredRows || !options.is_object()) return Status::Ok();
+  const auto balance = options.find("balance_classes");
+  if (balance == options.end() || *balance != true) return Status::Ok();
+  return Status(ErrorCode::kInvalidValue,
+                "prior \"scored\" shifts the training rows' label frequencies, which "
+                "balance_classes replaces with one half: use one or the other");
+}
+
 LogOddsOffsets ScoredPriorOffsets(const std::vector<LabelTruth>& targets,
                                   const std::vector<int>& group_of_row) {
+  assert(targets.size() == group_of_row.size());
   LogOddsOffsets offsets{};
-  const size_t rows = std::min(targets.size(), group_of_row.size());
+  const size_t rows = targets.size();
   size_t scored_rows = 0;
   std::array<size_t, kNumLabels> positives{}, scored_positives{};
   for (size_t r = 0; r < rows; ++r) {
@@ -38,9 +60,9 @@ LogOddsOffsets ScoredPriorOffsets(const std::vector<LabelTruth>& targets,
 
 void ApplyLogOddsOffsets(const LogOddsOffsets& offsets,
                          std::vector<LabelProbabilities>* probabilities) {
-  if (std::all_of(offsets.begin(), offsets.end(), [](double o) { return o == 0; })) return;
-  for (LabelProbabilities& row : *probabilities) {
-    for (int label = 0; label < kNumLabels; ++label) {
+  for (int label = 0; label < kNumLabels; ++label) {
+    if (offsets[label] == 0) continue;
+    for (LabelProbabilities& row : *probabilities) {
       const double p = std::clamp(static_cast<double>(row[label]), 1e-7, 1 - 1e-7);
       const double log_odds = std::log(p / (1 - p)) + offsets[label];
       row[label] = static_cast<float>(1 / (1 + std::exp(-log_odds)));

@@ -89,6 +89,7 @@ Result<int64_t> AffmapService::StartTraining(TrainRequest request) {
   auto resolved = ResolveTrainingOptions(request.classifier, request.options, FeatureNames());
   if (!resolved.ok()) return resolved.status();
   request.options = *resolved;
+  if (Status fits = CheckPriorSourceFits(request.prior, request.options); !fits.ok()) return fits;
   // Options sized by the features are checked on rows of the real width, others on one column
   // (a cheaper trial fit).
   const size_t trial_cols = request.options.contains("monotone") ? FeatureNames().size() : 1;
@@ -101,15 +102,14 @@ Result<int64_t> AffmapService::StartTraining(TrainRequest request) {
   job.kind = "train";
   job.state = "queued";
   job.message = "waiting for the training worker";
-  job.params_json =
-      nlohmann::json{{"name", request.name},
-                     {"maps", request.maps},
-                     {"folds", request.folds},
-                     {"options", request.options},
-                     {"classifier", request.classifier},
-                     {"prior", request.prior == PriorSource::kScoredRows ? "scored" : "training"},
-                     {"activate", request.activate}}
-          .dump();
+  job.params_json = nlohmann::json{{"name", request.name},
+                                   {"maps", request.maps},
+                                   {"folds", request.folds},
+                                   {"options", request.options},
+                                   {"classifier", request.classifier},
+                                   {"prior", PriorSourceName(request.prior)},
+                                   {"activate", request.activate}}
+                        .dump();
   job.created_at = job.updated_at = store::NowRfc3339();
   auto id = store_->InsertJob(job);
   if (!id.ok()) return id.status();

@@ -489,7 +489,11 @@ async function runChecks(context, url, api, scene) {
     await page.fill('#train-seeds', '1-2');
     await page.fill('#train-folds', '2');
     await page.fill('#train-options', '{"positive_weight": 0.9}');
+    await page.check('#train-prior-scored');
+    const posted = page.waitForRequest((r) => r.method() === 'POST' && r.url().endsWith('/v1/models'));
     await page.click('#train-btn');
+    const sent = (await posted).postDataJSON();
+    assert(sent.prior === 'scored', `the request's prior is ${sent.prior}`);
     await page.waitForSelector('#train-job:not([hidden]) #train-progress', { timeout: TIMEOUT_MS });
     await page.waitForFunction(() => ['succeeded', 'failed'].includes(document.getElementById('train-job').dataset.state),
       null, { timeout: TRAIN_TIMEOUT_MS, polling: 250 });
@@ -506,6 +510,7 @@ async function runChecks(context, url, api, scene) {
     const detail = await api('GET', `/v1/models/${trainedId}`);
     assert(detail.training_options?.positive_weight === 0.9,
       `the options were not trained with: ${JSON.stringify(detail.training_options)}`);
+    assert(detail.log_odds_offsets?.length === 6, `offsets: ${JSON.stringify(detail.log_odds_offsets)}`);
     await page.waitForSelector(`.model-card[data-id="${trainedId}"]`);
     await page.waitForFunction(() => document.querySelectorAll('#compare-view .compare-table tr.label-row').length === 6);
     await shot(page, 'models.png');

@@ -94,6 +94,7 @@ export function initModelsTab(api, onActivated) {
     if (options) body.options = options;
     body.classifier = document.getElementById('train-classifier').value;
     if (document.getElementById('train-use-map').checked && state.map) body.maps = [state.map];
+    if (document.getElementById('train-prior-scored').checked) body.prior = 'scored';
     if (document.getElementById('train-activate').checked) body.activate = true;
     if (!body.synthetic_seeds && !body.maps) {
       return showError(new Error('give synthetic seeds or tick "This map\'s labels"'), 'training');

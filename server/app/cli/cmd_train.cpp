@@ -13,6 +13,7 @@
 #include "learning/cross_validation.h"
 #include "learning/model_file.h"
 #include "learning/monotone_constraints.h"
+#include "learning/prior_correction.h"
 #include "pipeline/pipeline_record.h"
 
 namespace affmap::cli {
@@ -57,8 +58,7 @@ Result<nlohmann::json> TrainingOptions(const ParsedArgs& parsed) {
 /// --prior: "training" (the default) or "scored".
 Result<PriorSource> PriorSourceOf(const ParsedArgs& parsed) {
   const std::string text = parsed.value("prior").value_or("training");
-  if (text == "training") return PriorSource::kTrainingRows;
-  if (text == "scored") return PriorSource::kScoredRows;
+  if (auto source = PriorSourceFromName(text)) return *source;
   return Status(ErrorCode::kInvalidArgument,
                 "--prior must be training or scored, not '" + text + "'");
 }
@@ -159,6 +159,9 @@ int RunTrain(const Args& args) {
   if (!extractor.ok()) return Failure("train", extractor.status());
   options = ResolveTrainingOptions(classifier_name, *options, extractor->feature_names());
   if (!options.ok()) return UsageError("train", options.status().message(), Usage());
+  if (Status fits = CheckPriorSourceFits(*prior, *options); !fits.ok()) {
+    return UsageError("train", fits.message(), Usage());
+  }
   auto rows = BuildLabelledRows(*scored_folders, *extractor, config, std::cerr);
   if (!rows.ok()) return Failure("train", rows.status());
   if (!train_folders->empty()) {
@@ -196,6 +199,9 @@ int RunTrain(const Args& args) {
   model.metrics = metrics;
   if (*prior == PriorSource::kScoredRows) {
     model.log_odds_offsets = ScoredPriorOffsets(rows->truth, rows->group);
+    if (train_folders->empty()) {
+      std::fprintf(stderr, "--prior scored without --also-train: every row is scored, no shift\n");
+    }
   }
   if (Status saved = SaveModelFile(model, *out); !saved.ok()) return Failure("train", saved);
   std::fprintf(stderr, "model written to %s\n", out->c_str());

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <nlohmann/json.hpp>
 #include <random>
 
 #include "learning/classifier.h"
@@ -39,32 +40,36 @@ TEST(PriorCorrectionTest, NoOffsetWhenEveryRowOrNoRowIsScored) {
 }
 
 TEST(PriorCorrectionTest, OffsetsAddToTheLogOdds) {
-  std::vector<LabelProbabilities> rows = {{0.5f, 0.2f, 0.9f, 0.f, 1.f, 0.25f}};
-  ApplyLogOddsOffsets({std::log(3.0), 0, -std::log(9.0), 0, 0, std::log(3.0)}, &rows);
+  std::vector<LabelProbabilities> rows = {{0.5f, 0.f, 0.9f, 1e-20f, 1.f, 0.25f}};
+  ApplyLogOddsOffsets({std::log(3.0), 1, -std::log(9.0), 0, -1, std::log(3.0)}, &rows);
   EXPECT_NEAR(rows[0][0], 0.75, 1e-6);  // odds 1 -> 3
-  EXPECT_FLOAT_EQ(rows[0][1], 0.2f);    // no offset: unchanged
   EXPECT_NEAR(rows[0][2], 0.5, 1e-6);   // odds 9 -> 1
   EXPECT_NEAR(rows[0][5], 0.5, 1e-6);   // odds 1/3 -> 1
-  EXPECT_LT(rows[0][3], 1e-6);          // the extremes stay finite
-  EXPECT_GT(rows[0][4], 1 - 1e-6);
+  EXPECT_EQ(rows[0][3], 1e-20f);        // no offset: exactly as it was
+  // 0 and 1 are clamped to 1e-7 from the ends, so that they move, and stay finite.
+  EXPECT_NEAR(rows[0][1], 1e-7 * std::exp(1.0), 1e-9);
+  EXPECT_NEAR(1 - rows[0][4], 1e-7 * std::exp(1.0), 1e-7);
 }
 
-/// Mean out-of-fold probability of label 0 over the scored rows.
-double MeanScoredProbability(const CrossValidationResult& result) {
-  double sum = 0;
-  int scored = 0;
-  for (size_t r = 0; r < result.out_of_fold.size(); ++r) {
-    if (result.fold_of_row[r] == kTrainOnlyFold) continue;
-    sum += result.out_of_fold[r][0];
-    ++scored;
-  }
-  return sum / scored;
+TEST(PriorCorrectionTest, SourcesHaveNamesAndScoredRefusesBalancedClasses) {
+  EXPECT_EQ(PriorSourceFromName("scored"), PriorSource::kScoredRows);
+  EXPECT_EQ(PriorSourceFromName("training"), PriorSource::kTrainingRows);
+  EXPECT_EQ(PriorSourceFromName("median"), std::nullopt);
+  EXPECT_EQ(PriorSourceName(PriorSource::kScoredRows), "scored");
+  const nlohmann::json balanced = {{"balance_classes", true}};
+  EXPECT_EQ(CheckPriorSourceFits(PriorSource::kScoredRows, balanced).code(),
+            ErrorCode::kInvalidValue);
+  EXPECT_TRUE(CheckPriorSourceFits(PriorSource::kTrainingRows, balanced).ok());
+  EXPECT_TRUE(CheckPriorSourceFits(PriorSource::kScoredRows, {{"balance_classes", false}}).ok());
 }
 
-TEST(PriorCorrectionTest, CrossValidationPredictsTheScoredRowsFrequency) {
-  // Features that say nothing: the model can only learn the prior. 40 scored rows in 4 scenes,
-  // 20 % positive; 160 train-only rows, 80 % positive. A fold trains on 30 + 160 rows (about
-  // 71 % positive) and predicts that, unless shifted to its 30 scored rows' 20 %.
+TEST(PriorCorrectionTest, EachFoldPredictsItsScoredTrainingRowsFrequency) {
+  // Features that say nothing: a model can only learn the prior. 4 scenes of 10 scored rows,
+  // each its own fold: scene 0 is 60 % positive, the others 10 %. 160 train-only rows are 80 %
+  // positive. A fold trains on the other 30 scored rows and the 160 (about 71 % positive) and
+  // predicts that, unless shifted to its 30 scored training rows: 3 positives when scene 0 is
+  // held out, 8 otherwise (smoothed 3.5 / 31 and 8.5 / 31). Had the shift come from the held-out
+  // rows, scene 0 would be predicted near 60 %.
   std::mt19937 random(5);
   std::normal_distribution<float> noise(0.0f, 1.0f);
   Eigen::MatrixXf features(200, 2);
@@ -74,8 +79,9 @@ TEST(PriorCorrectionTest, CrossValidationPredictsTheScoredRowsFrequency) {
   std::vector<int> groups;
   for (int r = 0; r < 200; ++r) {
     const bool scored = r < 40;
-    positive.push_back(scored ? r % 5 == 0 : r % 5 != 0);
-    groups.push_back(scored ? r / 10 : -1);
+    const int scene = r / 10;
+    positive.push_back(scored ? r % 10 < (scene == 0 ? 6 : 1) : r % 5 != 0);
+    groups.push_back(scored ? scene : -1);
   }
   const auto targets = RowsWithLabel0(positive);
   auto mix = CrossValidate(features, targets, groups, 4, DefaultClassifierDescriptor());
@@ -83,14 +89,16 @@ TEST(PriorCorrectionTest, CrossValidationPredictsTheScoredRowsFrequency) {
                                nlohmann::json::object(), PriorSource::kScoredRows);
   ASSERT_TRUE(mix.ok()) << mix.status().ToString();
   ASSERT_TRUE(shifted.ok()) << shifted.status().ToString();
-  EXPECT_NEAR(MeanScoredProbability(*mix), 0.71, 0.05);
-  EXPECT_NEAR(MeanScoredProbability(*shifted), 0.2, 0.05);
-  const auto called_positive = [](const CrossValidationResult& result) {
-    const ConfusionCounts& counts = result.table.labels[0].counts;
-    return counts.true_positives + counts.false_positives;
-  };
-  EXPECT_GE(called_positive(*mix), 36);  // of 40, 8 of them positive
-  EXPECT_LE(called_positive(*shifted), 4);
+  for (int scene = 0; scene < 4; ++scene) {
+    double mix_sum = 0, shifted_sum = 0;
+    for (int r = scene * 10; r < scene * 10 + 10; ++r) {
+      mix_sum += mix->out_of_fold[r][0];
+      shifted_sum += shifted->out_of_fold[r][0];
+    }
+    const int training_positives = scene == 0 ? 3 : 8;
+    EXPECT_NEAR(mix_sum / 10, (training_positives + 128) / 190.0, 0.05) << scene;
+    EXPECT_NEAR(shifted_sum / 10, (training_positives + 0.5) / 31, 0.05) << scene;
+  }
 }
 
 }  // namespace

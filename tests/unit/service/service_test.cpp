@@ -10,6 +10,7 @@
 #include <thread>
 
 #include "cloud_io/pcd_writer.h"
+#include "learning/model_file.h"
 #include "service/affmap_service.h"
 #include "synth/generator.h"
 
@@ -268,6 +269,27 @@ TEST_F(ServiceTest, GeneratedScenesTrainButTableTwoScoresTheLabelledScans) {
   // Two labelled scans make the two folds; the generated scene's segments train them only.
   EXPECT_EQ(result["table2"]["segments"].get<size_t>(), labelled);
   EXPECT_NE(job.message.find("trained on"), std::string::npos);
+  const auto offsets_of = [&](const nlohmann::json& job_result) {
+    auto record = service->GetModel(job_result["model_id"].get<int64_t>());
+    EXPECT_TRUE(record.ok());
+    auto file = ParseModelFile(record->model_json);
+    EXPECT_TRUE(file.ok());
+    return file->log_odds_offsets;
+  };
+  EXPECT_EQ(offsets_of(result), LogOddsOffsets{});
+
+  // "prior": "scored" shifts to the labelled scans' frequencies: every labelled segment is
+  // graspable, against about a fifth of the generated scene's.
+  request.prior = PriorSource::kScoredRows;
+  auto shifted_id = service->StartTraining(request);
+  ASSERT_TRUE(shifted_id.ok()) << shifted_id.status().ToString();
+  const store::JobRecord shifted = WaitForJob(*service, *shifted_id);
+  ASSERT_EQ(shifted.state, "succeeded") << shifted.error_json;
+  EXPECT_GT(offsets_of(nlohmann::json::parse(shifted.result_json))[kGraspable], 0.3);
+  request.options = {{"balance_classes", true}};
+  EXPECT_EQ(service->StartTraining(request).status().code(), ErrorCode::kInvalidValue);
+  request.options = nlohmann::json::object();
+  request.prior = PriorSource::kTrainingRows;
 
   // With three folds the two scans are too few: the generated scene's views are scored too.
   request.folds = 3;
