@@ -5,7 +5,7 @@
 // Features (base frame, metres): role_floor, role_wall (0/1); object_log_segments,
 // object_log_cells; object_z_min, object_z_max, object_height; footprint_long, footprint_short
 // (minimal rectangle of the cells above floor level, 3 % of them trimmed at each end of each
-// axis); object_on_floor (z_min under 0.05); object_supporters, object_load (counts);
+// axis); object_on_floor (z_min under floor_max_z_m); object_supporters, object_load (counts);
 // lift_log_hits (cells of other objects over the object's points within lift_clearance);
 // push_log_hits_<dir>, push_free_<dir> (free travel to the nearest blocker, measured between
 // voxel means; clearance + voxel when free), push_log_hits_above_<dir>, slab_log_hits_<dir> (a
@@ -110,7 +110,7 @@ class ContextFeatures {
                                  o.z_max_m - o.z_min_m,
                                  o.footprint_long_m,
                                  o.footprint_short_m,
-                                 o.z_min_m < 0.05f ? 1.f : 0.f,
+                                 o.z_min_m < config_.floor_max_z_m ? 1.f : 0.f,
                                  static_cast<float>(o.num_supporters),
                                  static_cast<float>(o.num_load),
                                  std::log1p(static_cast<float>(o.lift_hits))};

@@ -65,6 +65,24 @@ TEST(SceneFeaturesTest, ATableTopOnlyTheOtherViewSeesBlocksTheBoxsLift) {
   EXPECT_EQ((*together)[0](0, Column(extractor, "occupancy_above_front")), 0.f);
 }
 
+TEST(SceneFeaturesTest, AnObjectIsOnTheFloorWhenItReachesDownToTheFloorsHeight) {
+  std::vector<Eigen::Vector3f> face;  // a box's front face, upright, from 0.10 m to 0.40 m
+  for (float y = -0.2f; y <= 0.2f + 1e-4f; y += 0.01f)
+    for (float z = 0.1f; z <= 0.4f + 1e-4f; z += 0.01f) face.emplace_back(1.0f, y, z);
+  HandBuiltView view;
+  view.sensor_origin_base[2] = 1.3f;
+  view.AddSegment(face);
+  for (const auto& [config, on_floor] :
+       {std::pair{R"({"grouping": "rules"})", 0.f},
+        std::pair{R"({"grouping": "rules", "floor_max_z_m": 0.15})", 1.f}}) {
+    FeatureExtractor extractor;
+    ASSERT_TRUE(extractor.Add(features_context_descriptor(), config).ok()) << config;
+    auto rows = extractor.Compute(view.Abi());
+    ASSERT_TRUE(rows.ok()) << rows.status().ToString();
+    EXPECT_EQ((*rows)(0, Column(extractor, "object_on_floor")), on_floor) << config;
+  }
+}
+
 TEST(SceneFeaturesTest, AJointViewWhoseSegmentsAreNotTheViewsIsRefused) {
   HandBuiltView view;
   view.AddSegment(Square(1.0f, 1.2f, 0.0f, 0.2f, 0.5f));
