@@ -37,7 +37,8 @@ ProfileLimits ProfileLimitsFromJson(const char* text);
 /// Tuning of the grouping; lengths in metres.
 struct HypothesisConfig {
   float voxel_m = 0.02f;           ///< occupancy grid resolution
-  float floor_max_z_m = 0.05f;     ///< horizontal segments below this are floor
+  /// Horizontal segments below this are floor, and an object reaching below it is on the floor.
+  float floor_max_z_m = 0.05f;
   /// Segments whose centroid lies this low are floor whatever their normal: a noisy floor patch,
   /// or floor the region growing ran into an object's foot from.
   float floor_max_centroid_z_m = 0.02f;

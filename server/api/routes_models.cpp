@@ -55,8 +55,12 @@ Result<TrainRequest> TrainRequestOf(const nlohmann::json& body) {
   }
   request.classifier = body.value("classifier", request.classifier);
   if (body.contains("prior")) {
-    const auto prior = PriorSourceFromName(body["prior"].get<std::string>());
-    if (!prior) return Status(ErrorCode::kInvalidArgument, "prior must be training or scored");
+    const std::string name = body["prior"].get<std::string>();
+    const auto prior = PriorSourceFromName(name);
+    if (!prior) {
+      return Status(ErrorCode::kInvalidArgument,
+                    "prior must be training or scored, not '" + name + "'");
+    }
     request.prior = *prior;
   }
   request.activate = body.value("activate", false);

@@ -40,7 +40,8 @@ Status CheckSizes(const Eigen::MatrixXf& features, const std::vector<LabelTruth>
                                                  " group ids: one of each per row");
 }
 
-/// Trains on every fold but one and writes the held-out fold's probabilities into out_of_fold.
+/// Trains on every fold but one and writes the held-out fold's probabilities into out_of_fold,
+/// shifted by the training rows' offsets when setup.prior is kScoredRows.
 Status RunFold(const Eigen::MatrixXf& features, const std::vector<LabelTruth>& targets,
                const std::vector<int>& group_of_row, const std::vector<int>& fold_of_row, int fold,
                const FoldSetup& setup, std::vector<LabelProbabilities>* out_of_fold) {

@@ -246,7 +246,11 @@ void AffmapService::RunTraining(int64_t job_id, TrainRequest request) {
     if (auto activated = ActivateModel(*model_id); !activated.ok()) return fail(activated.status());
   }
   job.result_json = nlohmann::json{{"model_id", *model_id}, {"table2", table2}}.dump();
-  UpdateJob(job, "succeeded", 1.0, "trained on " + std::to_string(rows.truth.size()) + " segments");
+  const bool unshifted =
+      request.prior == PriorSource::kScoredRows && file.log_odds_offsets == LogOddsOffsets{};
+  UpdateJob(job, "succeeded", 1.0,
+            "trained on " + std::to_string(rows.truth.size()) + " segments" +
+                (unshifted ? "; prior \"scored\": every row was scored, no shift" : ""));
 }
 
 Result<store::Rescore> AffmapService::ScoreStoredSegments(const AffordanceModel& model,

@@ -70,6 +70,11 @@ TEST_F(ModelsTest, BadTrainingRequests) {
   EXPECT_TRUE(IsError(PostModel(R"({"synthetic_seeds": "1", "options": 5})"), 400, "bad_request"));
   EXPECT_TRUE(
       IsError(PostModel(R"({"synthetic_seeds": "1", "prior": "median"})"), 400, "bad_request"));
+  auto balanced = PostModel(R"({"synthetic_seeds": "1", "prior": "scored",
+                                "options": {"balance_classes": true}})");
+  ASSERT_TRUE(balanced);
+  EXPECT_TRUE(IsError(balanced, 422, "invalid_value"));
+  EXPECT_NE(balanced->body.find("balance_classes"), std::string::npos) << balanced->body;
   // The plugin judges its own options before any job starts, naming the key.
   auto bad_weight = PostModel(
       R"({"synthetic_seeds": "1", "classifier": "classifier_gbt", "options": {"positive_weight": 0}})");

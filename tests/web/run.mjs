@@ -510,7 +510,9 @@ async function runChecks(context, url, api, scene) {
     const detail = await api('GET', `/v1/models/${trainedId}`);
     assert(detail.training_options?.positive_weight === 0.9,
       `the options were not trained with: ${JSON.stringify(detail.training_options)}`);
-    assert(detail.log_odds_offsets?.length === 6, `offsets: ${JSON.stringify(detail.log_odds_offsets)}`);
+    // No map labels: the generated scenes are the scored rows, so there is nothing to shift.
+    assert(JSON.stringify(detail.log_odds_offsets) === '[0,0,0,0,0,0]',
+      `offsets: ${JSON.stringify(detail.log_odds_offsets)}`);
     await page.waitForSelector(`.model-card[data-id="${trainedId}"]`);
     await page.waitForFunction(() => document.querySelectorAll('#compare-view .compare-table tr.label-row').length === 6);
     await shot(page, 'models.png');

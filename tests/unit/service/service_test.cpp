@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <chrono>
+#include <cmath>
 #include <filesystem>
 #include <map>
 #include <random>
@@ -269,12 +270,14 @@ TEST_F(ServiceTest, GeneratedScenesTrainButTableTwoScoresTheLabelledScans) {
   // Two labelled scans make the two folds; the generated scene's segments train them only.
   EXPECT_EQ(result["table2"]["segments"].get<size_t>(), labelled);
   EXPECT_NE(job.message.find("trained on"), std::string::npos);
+  // The offsets of the job's model; NaN when it cannot be read.
   const auto offsets_of = [&](const nlohmann::json& job_result) {
+    LogOddsOffsets offsets;
+    offsets.fill(std::nan(""));
     auto record = service->GetModel(job_result["model_id"].get<int64_t>());
-    EXPECT_TRUE(record.ok());
+    if (!record.ok()) return offsets;
     auto file = ParseModelFile(record->model_json);
-    EXPECT_TRUE(file.ok());
-    return file->log_odds_offsets;
+    return file.ok() ? file->log_odds_offsets : offsets;
   };
   EXPECT_EQ(offsets_of(result), LogOddsOffsets{});
 
