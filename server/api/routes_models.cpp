@@ -55,12 +55,8 @@ Result<TrainRequest> TrainRequestOf(const nlohmann::json& body) {
   }
   request.classifier = body.value("classifier", request.classifier);
   if (body.contains("prior")) {
-    const std::string name = body["prior"].get<std::string>();
-    const auto prior = PriorSourceFromName(name);
-    if (!prior) {
-      return Status(ErrorCode::kInvalidArgument,
-                    "prior must be training or scored, not '" + name + "'");
-    }
+    const auto prior = PriorSourceFromName(body["prior"].get<std::string>());
+    if (!prior.ok()) return prior.status();
     request.prior = *prior;
   }
   request.activate = body.value("activate", false);

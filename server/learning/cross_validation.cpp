@@ -58,10 +58,8 @@ Status RunFold(const Eigen::MatrixXf& features, const std::vector<LabelTruth>& t
   const Eigen::MatrixXf test_features = features(test_rows, Eigen::all);
   Result<std::vector<LabelProbabilities>> predicted = classifier->Predict(test_features);
   if (!predicted.ok()) return predicted.status();
-  if (setup.prior == PriorSource::kScoredRows) {
-    ApplyLogOddsOffsets(ScoredPriorOffsets(train_targets, Select(group_of_row, train_rows)),
-                        &*predicted);
-  }
+  ApplyLogOddsOffsets(PriorOffsets(setup.prior, train_targets, Select(group_of_row, train_rows)),
+                      &*predicted);
   for (size_t i = 0; i < test_rows.size(); ++i) {
     (*out_of_fold)[static_cast<size_t>(test_rows[i])] = (*predicted)[i];
   }

@@ -16,10 +16,11 @@ double SmoothedLogOdds(size_t positives, size_t rows) {
 
 }  // namespace
 
-std::optional<PriorSource> PriorSourceFromName(std::string_view name) {
+Result<PriorSource> PriorSourceFromName(std::string_view name) {
   if (name == "training") return PriorSource::kTrainingRows;
   if (name == "scored") return PriorSource::kScoredRows;
-  return std::nullopt;
+  return Status(ErrorCode::kInvalidArgument,
+                "prior must be training or scored, not '" + std::string(name) + "'");
 }
 
 std::string PriorSourceName(PriorSource source) {
@@ -56,6 +57,12 @@ LogOddsOffsets ScoredPriorOffsets(const std::vector<LabelTruth>& targets,
                      SmoothedLogOdds(positives[label], rows);
   }
   return offsets;
+}
+
+LogOddsOffsets PriorOffsets(PriorSource source, const std::vector<LabelTruth>& targets,
+                            const std::vector<int>& group_of_row) {
+  if (source == PriorSource::kTrainingRows) return LogOddsOffsets{};
+  return ScoredPriorOffsets(targets, group_of_row);
 }
 
 void ApplyLogOddsOffsets(const LogOddsOffsets& offsets,

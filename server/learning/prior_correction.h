@@ -8,7 +8,6 @@
 
 #include <array>
 #include <nlohmann/json_fwd.hpp>
-#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -27,8 +26,9 @@ enum class PriorSource {
   kScoredRows,    ///< "scored": shifted to the frequencies of the scored rows (group >= 0) alone
 };
 
-/// The source a name ("training" or "scored") means, or nothing for another name.
-std::optional<PriorSource> PriorSourceFromName(std::string_view name);
+/// The source a name ("training" or "scored") means; kInvalidArgument "prior must be training
+/// or scored, not 'NAME'" for another name.
+Result<PriorSource> PriorSourceFromName(std::string_view name);
 /// The name of a source: "training" or "scored".
 std::string PriorSourceName(PriorSource source);
 /// kInvalidValue when the source does not fit the classifier's training options: "scored" with
@@ -40,6 +40,10 @@ Status CheckPriorSourceFits(PriorSource source, const nlohmann::json& options);
 /// label no row has stays finite. All zero when every row is scored or none is.
 LogOddsOffsets ScoredPriorOffsets(const std::vector<LabelTruth>& targets,
                                   const std::vector<int>& group_of_row);
+/// The offsets a model trained on these rows predicts with: ScoredPriorOffsets for kScoredRows,
+/// all zero for kTrainingRows.
+LogOddsOffsets PriorOffsets(PriorSource source, const std::vector<LabelTruth>& targets,
+                            const std::vector<int>& group_of_row);
 
 /// Adds each non-zero offset to its label's log-odds in every row (in place). Those labels'
 /// probabilities are first clamped to [1e-7, 1 - 1e-7], so that 0 and 1 move too; a label with

@@ -229,9 +229,7 @@ void AffmapService::RunTraining(int64_t job_id, TrainRequest request) {
   file.training.created_at = CurrentUtcTimestamp();
   file.parameters = classifier->parameters();
   file.pipeline = runtime_->pipeline_record();
-  if (request.prior == PriorSource::kScoredRows) {
-    file.log_odds_offsets = ScoredPriorOffsets(rows.truth, rows.group);
-  }
+  file.log_odds_offsets = PriorOffsets(request.prior, rows.truth, rows.group);
   if (!table2.is_null()) file.metrics = {{"cross_validation", table2}, {"folds", request.folds}};
   store::ModelRecord record;
   record.name = request.name.empty() ? "model of job " + std::to_string(job_id) : request.name;

@@ -55,14 +55,6 @@ Result<nlohmann::json> TrainingOptions(const ParsedArgs& parsed) {
   return options;
 }
 
-/// --prior: "training" (the default) or "scored".
-Result<PriorSource> PriorSourceOf(const ParsedArgs& parsed) {
-  const std::string text = parsed.value("prior").value_or("training");
-  if (auto source = PriorSourceFromName(text)) return *source;
-  return Status(ErrorCode::kInvalidArgument,
-                "--prior must be training or scored, not '" + text + "'");
-}
-
 /// An error naming a scene folder given both to --scenes and to --also-train: its rows would be
 /// scored by folds that trained on them.
 Status CheckDisjoint(const std::vector<std::filesystem::path>& scored_folders,
@@ -135,8 +127,8 @@ int RunTrain(const Args& args) {
   if (!folds.ok()) return UsageError("train", folds.status().message(), Usage());
   auto options = TrainingOptions(*parsed);
   if (!options.ok()) return UsageError("train", options.status().message(), Usage());
-  const auto prior = PriorSourceOf(*parsed);
-  if (!prior.ok()) return UsageError("train", prior.status().message(), Usage());
+  const auto prior = PriorSourceFromName(parsed->value("prior").value_or("training"));
+  if (!prior.ok()) return UsageError("train", "--" + prior.status().message(), Usage());
   const std::string classifier_name =
       parsed->value("classifier").value_or(DefaultClassifierDescriptor()->name);
   const affmap_plugin_descriptor* descriptor = BuiltinClassifierDescriptor(classifier_name);
@@ -197,11 +189,9 @@ int RunTrain(const Args& args) {
   }
   ModelFile model = DescribeModel(*rows, *classifier, config);
   model.metrics = metrics;
-  if (*prior == PriorSource::kScoredRows) {
-    model.log_odds_offsets = ScoredPriorOffsets(rows->truth, rows->group);
-    if (train_folders->empty()) {
-      std::fprintf(stderr, "--prior scored without --also-train: every row is scored, no shift\n");
-    }
+  model.log_odds_offsets = PriorOffsets(*prior, rows->truth, rows->group);
+  if (*prior == PriorSource::kScoredRows && train_folders->empty()) {
+    std::fprintf(stderr, "--prior scored without --also-train: every row is scored, no shift\n");
   }
   if (Status saved = SaveModelFile(model, *out); !saved.ok()) return Failure("train", saved);
   std::fprintf(stderr, "model written to %s\n", out->c_str());

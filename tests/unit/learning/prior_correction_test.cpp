@@ -52,9 +52,10 @@ TEST(PriorCorrectionTest, OffsetsAddToTheLogOdds) {
 }
 
 TEST(PriorCorrectionTest, SourcesHaveNamesAndScoredRefusesBalancedClasses) {
-  EXPECT_EQ(PriorSourceFromName("scored"), PriorSource::kScoredRows);
-  EXPECT_EQ(PriorSourceFromName("training"), PriorSource::kTrainingRows);
-  EXPECT_EQ(PriorSourceFromName("median"), std::nullopt);
+  EXPECT_EQ(*PriorSourceFromName("scored"), PriorSource::kScoredRows);
+  EXPECT_EQ(*PriorSourceFromName("training"), PriorSource::kTrainingRows);
+  EXPECT_EQ(PriorSourceFromName("median").status().message(),
+            "prior must be training or scored, not 'median'");
   EXPECT_EQ(PriorSourceName(PriorSource::kScoredRows), "scored");
   const nlohmann::json balanced = {{"balance_classes", true}};
   EXPECT_EQ(CheckPriorSourceFits(PriorSource::kScoredRows, balanced).code(),
