@@ -7,7 +7,7 @@ add_library(affmap_learning STATIC
   metrics_report.cpp
   model_file.cpp
   monotone_constraints.cpp
-  prior_correction.cpp
+  prior_shift.cpp
 )
 target_include_directories(affmap_learning PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(affmap_learning

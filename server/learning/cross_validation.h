@@ -9,7 +9,7 @@
 #include "core/labels.h"
 #include "core/status.h"
 #include "learning/metrics.h"
-#include "learning/prior_correction.h"
+#include "learning/prior_shift.h"
 #include "sdk/affmap_plugin.h"
 
 namespace affmap {

@@ -10,7 +10,7 @@
 
 #include "core/scene.h"
 #include "core/status.h"
-#include "learning/prior_correction.h"
+#include "learning/prior_shift.h"
 
 namespace affmap {
 
@@ -38,7 +38,7 @@ struct ModelFile {
   nlohmann::json metrics = nlohmann::json::object();     ///< Table2ToJson of the evaluation, or {}
   nlohmann::json parameters = nlohmann::json::object();  ///< the classifier plugin's own object
   /// Added to the classifier's log-odds of each label before use (a prior shift, see
-  /// prior_correction.h); all zero in files that predate it.
+  /// prior_shift.h); all zero in files that predate it.
   LogOddsOffsets log_odds_offsets{};
   /// The pipeline it was trained under (pipeline_record.h), {} in files that predate it.
   nlohmann::json pipeline = nlohmann::json::object();

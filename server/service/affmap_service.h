@@ -14,7 +14,7 @@
 #include <vector>
 
 #include "grouping/kmeans_tree.h"
-#include "learning/prior_correction.h"
+#include "learning/prior_shift.h"
 #include "service/map_state.h"
 #include "service/model_swap_gate.h"
 #include "service/pipeline_runtime.h"
@@ -67,7 +67,7 @@ struct TrainRequest {
   nlohmann::json options = nlohmann::json::object();
   std::string classifier = "classifier_logreg";  ///< the classifier plugin to train
   /// kScoredRows: the model's prior is that of the labelled scans when the generated scenes
-  /// only train (prior_correction.h).
+  /// only train (prior_shift.h).
   PriorSource prior = PriorSource::kTrainingRows;
   bool activate = false;
 };

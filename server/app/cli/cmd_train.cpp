@@ -13,7 +13,7 @@
 #include "learning/cross_validation.h"
 #include "learning/model_file.h"
 #include "learning/monotone_constraints.h"
-#include "learning/prior_correction.h"
+#include "learning/prior_shift.h"
 #include "pipeline/pipeline_record.h"
 
 namespace affmap::cli {

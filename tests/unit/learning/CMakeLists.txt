@@ -7,5 +7,5 @@ affmap_add_test(learning_test
     metrics_test.cpp
     model_file_test.cpp
     monotone_constraints_test.cpp
-    prior_correction_test.cpp
+    prior_shift_test.cpp
   LIBS affmap_learning classifier_logreg classifier_gbt)

@@ -1,6 +1,6 @@
 // The prior shift from the mix of scored and train-only rows to the scored rows, by hand and
 // through cross-validation.
-#include "learning/prior_correction.h"
+#include "learning/prior_shift.h"
 
 #include <gtest/gtest.h>
 
@@ -21,7 +21,7 @@ std::vector<LabelTruth> RowsWithLabel0(const std::vector<bool>& positive) {
   return rows;
 }
 
-TEST(PriorCorrectionTest, TheOffsetIsTheScoredLogOddsMinusTheMixes) {
+TEST(PriorShiftTest, TheOffsetIsTheScoredLogOddsMinusTheMixes) {
   // 4 scored rows (1 positive) and 6 train-only rows (all positive). Smoothed frequencies:
   // scored (1 + 0.5) / 5 = 0.3, all (7 + 0.5) / 11 = 15/22. Odds 3/7 and 15/7: ratio 1/5.
   const auto targets =
@@ -33,13 +33,13 @@ TEST(PriorCorrectionTest, TheOffsetIsTheScoredLogOddsMinusTheMixes) {
   EXPECT_NEAR(offsets[1], std::log(21.0 / 9.0), 1e-12);
 }
 
-TEST(PriorCorrectionTest, NoOffsetWhenEveryRowOrNoRowIsScored) {
+TEST(PriorShiftTest, NoOffsetWhenEveryRowOrNoRowIsScored) {
   const auto targets = RowsWithLabel0({true, false, false});
   EXPECT_EQ(ScoredPriorOffsets(targets, {0, 1, 2}), LogOddsOffsets{});
   EXPECT_EQ(ScoredPriorOffsets(targets, {-1, -1, -1}), LogOddsOffsets{});
 }
 
-TEST(PriorCorrectionTest, OffsetsAddToTheLogOdds) {
+TEST(PriorShiftTest, OffsetsAddToTheLogOdds) {
   std::vector<LabelProbabilities> rows = {{0.5f, 0.f, 0.9f, 1e-20f, 1.f, 0.25f}};
   ApplyLogOddsOffsets({std::log(3.0), 1, -std::log(9.0), 0, -1, std::log(3.0)}, &rows);
   EXPECT_NEAR(rows[0][0], 0.75, 1e-6);  // odds 1 -> 3
@@ -51,7 +51,7 @@ TEST(PriorCorrectionTest, OffsetsAddToTheLogOdds) {
   EXPECT_NEAR(1 - rows[0][4], 1e-7 * std::exp(1.0), 1e-7);
 }
 
-TEST(PriorCorrectionTest, SourcesHaveNamesAndScoredRefusesBalancedClasses) {
+TEST(PriorShiftTest, SourcesHaveNamesAndScoredRefusesBalancedClasses) {
   EXPECT_EQ(*PriorSourceFromName("scored"), PriorSource::kScoredRows);
   EXPECT_EQ(*PriorSourceFromName("training"), PriorSource::kTrainingRows);
   EXPECT_EQ(PriorSourceFromName("median").status().message(),
@@ -64,7 +64,7 @@ TEST(PriorCorrectionTest, SourcesHaveNamesAndScoredRefusesBalancedClasses) {
   EXPECT_TRUE(CheckPriorSourceFits(PriorSource::kScoredRows, {{"balance_classes", false}}).ok());
 }
 
-TEST(PriorCorrectionTest, EachFoldPredictsItsScoredTrainingRowsFrequency) {
+TEST(PriorShiftTest, EachFoldPredictsItsScoredTrainingRowsFrequency) {
   // Features that say nothing: a model can only learn the prior. 4 scenes of 10 scored rows,
   // each its own fold: scene 0 is 60 % positive, the others 10 %. 160 train-only rows are 80 %
   // positive. A fold trains on the other 30 scored rows and the 160 (about 71 % positive) and

@@ -1,4 +1,4 @@
-#include "learning/prior_correction.h"
+#include "learning/prior_shift.h"
 
 #include <algorithm>
 #include <cassert>
