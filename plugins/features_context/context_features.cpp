@@ -13,6 +13,8 @@
 // whose edge meets a chair back under its visible surface), and prism_log_hits_<dir>,
 // prism_free_<dir> (the same push with the object taken as a solid prism: its outline from above,
 // from the floor when nothing supports it, up to its top) for front, left, back, right;
+// foreign_log_hits_<dir> (push_log_hits without the blockers the learned grouping's pair model
+// takes for likely pieces of the object: probability 0.5 or more with one of its segments);
 // part_min_width, part_log_thin; and rule_<label>: the spec's six rules applied to this evidence
 // (0/1).
 // Config keys: threads and the lengths voxel_m, floor_max_z_m, wall_min_top_z_m,
@@ -79,6 +81,7 @@ class ContextFeatures {
     for (const char* d : kDirectionNames) names_.push_back(std::string("slab_log_hits_") + d);
     for (const char* d : kDirectionNames) names_.push_back(std::string("prism_log_hits_") + d);
     for (const char* d : kDirectionNames) names_.push_back(std::string("prism_free_") + d);
+    for (const char* d : kDirectionNames) names_.push_back(std::string("foreign_log_hits_") + d);
     names_.push_back("part_min_width");
     names_.push_back("part_log_thin");
     for (const char* r : kRuleNames) names_.push_back(std::string("rule_") + r);
@@ -121,6 +124,9 @@ class ContextFeatures {
     for (int d = 0; d < 4; ++d) values.push_back(std::log1p(static_cast<float>(o.slab_hits[d])));
     for (int d = 0; d < 4; ++d) values.push_back(std::log1p(static_cast<float>(o.prism_hits[d])));
     for (int d = 0; d < 4; ++d) values.push_back(o.prism_free_m[d]);
+    for (int d = 0; d < 4; ++d) {
+      values.push_back(std::log1p(static_cast<float>(o.foreign_push_hits[d])));
+    }
     values.push_back(o.min_part_width_m);
     values.push_back(std::log1p(static_cast<float>(o.thin_parts)));
     for (int label = 0; label < 6; ++label) {

@@ -50,6 +50,12 @@ struct UnionFind {
   void Join(int a, int b) { parent[Find(a)] = Find(b); }
 };
 
+/// Free travels (metres) to the nearest blocker of any kind and to the nearest that is no likely
+/// piece of the moved object.
+struct Gaps {
+  float any_m = INFINITY, foreign_m = INFINITY;
+};
+
 struct Footprint {
   float long_m = 0, short_m = 0;
 };
@@ -301,14 +307,20 @@ class HypothesisBuilder {
     return apart;
   }
 
-  /// The learned grouping: average linkage on the model's probabilities of the nearby pairs.
+  /// The learned grouping: average linkage on the model's probabilities of the nearby pairs,
+  /// each of which it also keeps in likely_pairs_ when at least likely_piece_min_probability.
   UnionFind LearnedComponents(UnionFind& rules,
-                              std::span<const std::pair<uint32_t, uint32_t>> adjacent) const {
+                              std::span<const std::pair<uint32_t, uint32_t>> adjacent) {
     const GroupingModel& model = *config_.grouping_model;
     const auto [pairs, rows] = PairRows(rules, adjacent, model.max_gap_m());
     UnionFind learned(stats_.size());
     if (pairs.empty()) return learned;
     const Eigen::VectorXf probabilities = model.Predict(rows);
+    for (size_t i = 0; i < pairs.size(); ++i) {
+      if (probabilities[static_cast<Eigen::Index>(i)] >= config_.likely_piece_min_probability) {
+        likely_pairs_.push_back(pairs[i]);
+      }
+    }
     const std::vector<SegmentPair> apart = SurfacesOverSurfaces();
     const std::vector<int> cluster = AverageLinkage(
         stats_.size(), pairs, std::span<const float>(probabilities.data(), pairs.size()),
@@ -336,6 +348,7 @@ class HypothesisBuilder {
     }
     supporters_.assign(out_.objects.size(), {});
     load_.assign(out_.objects.size(), {});
+    CollectLikelyPieces();
     extents_ = ObjectExtents();
     const std::vector<Eigen::AlignedBox3f>& extents = extents_;
     // Per upper object: the area its contacts share with it from above, and what they are on.
@@ -360,6 +373,24 @@ class HypothesisBuilder {
       out_.objects[o].num_supporters = static_cast<int>(supporters_[o].size());
       out_.objects[o].num_load = static_cast<int>(load_[o].size());
     }
+  }
+
+  /// For each segment, the other objects the pair model takes it for a likely piece of: those
+  /// holding a segment it pairs with at likely_piece_min_probability or more.
+  void CollectLikelyPieces() {
+    likely_piece_of_.assign(stats_.size(), {});
+    for (const SegmentPair& pair : likely_pairs_) {
+      const int object_a = out_.segment_object[pair.a], object_b = out_.segment_object[pair.b];
+      if (object_a == object_b) continue;
+      likely_piece_of_[pair.a].push_back(object_b);
+      likely_piece_of_[pair.b].push_back(object_a);
+    }
+  }
+
+  /// True when the pair model takes segment s for a likely piece of object o.
+  bool LikelyPieceOf(uint32_t s, int o) const {
+    const std::vector<int>& objects = likely_piece_of_[s];
+    return std::find(objects.begin(), objects.end(), o) != objects.end();
   }
 
   /// Each object's bounding box (base frame, metres).
@@ -543,25 +574,29 @@ class HypothesisBuilder {
     for (size_t s = 0; s < stats_.size(); ++s) outlines_[s] = ConvexOutline(std::move(means[s]));
   }
 
-  /// The free travel (metres) along u of object o's segments among a cell's entries to the
-  /// nearest point among a moved cell's entries of an object that may block it (as in MayBlock);
-  /// INFINITY when nothing there blocks. Each segment moves as its outline from above, so that a
+  /// The free travel along u of object o's segments among a cell's entries to the nearest point
+  /// among a moved cell's entries of an object that may block it (as in MayBlock), and to the
+  /// nearest such point of a segment that is no likely piece of o (LikelyPieceOf); INFINITY
+  /// where nothing there blocks. Each segment moves as its outline from above, so that a
   /// point beside its path (a chair back along a table's slanted edge) or over its own footprint
   /// is not met, and a chair 0.09 m from a table and one 0.12 m away come out on the right sides
   /// of a 0.10 m clearance.
-  float GapAlong(int o, std::span<const CellEntry> cell_entries,
+  Gaps GapsAlong(int o, std::span<const CellEntry> cell_entries,
                  std::span<const CellEntry> moved_entries, const Eigen::Vector2f& u) const {
-    float gap_m = INFINITY;
+    Gaps gaps;
     const float margin_m = 0.5f * config_.voxel_m;
     for (const CellEntry& blocker : moved_entries) {
       if (!MayBlock(o, blocker.segment, true)) continue;
+      const bool foreign = !LikelyPieceOf(blocker.segment, o);
       for (const CellEntry& own : cell_entries) {
         if (out_.segment_object[own.segment] != o) continue;
-        gap_m = std::min(
-            gap_m, TravelToPoint(outlines_[own.segment], blocker.mean.head<2>(), u, margin_m));
+        const float gap_m =
+            TravelToPoint(outlines_[own.segment], blocker.mean.head<2>(), u, margin_m);
+        gaps.any_m = std::min(gaps.any_m, gap_m);
+        if (foreign) gaps.foreign_m = std::min(gaps.foreign_m, gap_m);
       }
     }
-    return gap_m;
+    return gaps;
   }
 
   void MeasurePushes(int o, ObjectHypothesis& object) {
@@ -576,7 +611,7 @@ class HypothesisBuilder {
     for (int d = 0; d < 4; ++d) {
       const Eigen::Vector2f u(kDirections[d][0], kDirections[d][1]);
       float first_hit_m = limits_.block_clearance_m + config_.voxel_m;
-      int hits = 0, hits_above = 0, slab_hits = 0;
+      int hits = 0, foreign_hits = 0, hits_above = 0, slab_hits = 0;
       const int axis = kDirections[d][0] != 0 ? 0 : 1;
       const int sign = kDirections[d][axis];
       for (size_t c = 0; c < object_cells_[o].size(); ++c) {
@@ -585,11 +620,12 @@ class HypothesisBuilder {
         if (InIgnoredBand(cell)) continue;  // and so is every cell of its row
         // The occupied cells 1 .. steps + 1 along u: the cells between hold nothing to meet.
         grid_.ForEachAlongRow(r, axis, sign, steps + 1, [&](uint32_t moved) {
-          const float gap_m = GapAlong(o, grid_.items(runs[r]), grid_.items(runs[moved]), u);
-          if (gap_m <= limits_.block_clearance_m) {
+          const Gaps gaps = GapsAlong(o, grid_.items(runs[r]), grid_.items(runs[moved]), u);
+          if (gaps.any_m <= limits_.block_clearance_m) {
             ++hits;
-            first_hit_m = std::min(first_hit_m, std::max(gap_m, 0.f));
+            first_hit_m = std::min(first_hit_m, std::max(gaps.any_m, 0.f));
           }
+          foreign_hits += gaps.foreign_m <= limits_.block_clearance_m;
         });
         for (int k = 1; k <= steps; ++k) {
           const Eigen::Vector3i moved =
@@ -604,6 +640,7 @@ class HypothesisBuilder {
         }
       }
       object.push_hits[d] = hits;
+      object.foreign_push_hits[d] = foreign_hits;
       object.push_hits_above[d] = hits_above;
       object.slab_hits[d] = slab_hits;
       object.push_free_m[d] = first_hit_m;
@@ -746,6 +783,9 @@ class HypothesisBuilder {
   int slab_layers_;  ///< the layers a slab of slab_thickness_m reaches over a cell
   ViewHypotheses out_;
   std::vector<std::set<int>> supporters_, load_;
+  std::vector<SegmentPair> likely_pairs_;          ///< nearby pairs the pair model gives at least
+                                                   ///< likely_piece_min_probability
+  std::vector<std::vector<int>> likely_piece_of_;  ///< per segment, see CollectLikelyPieces
   std::vector<Eigen::AlignedBox3f> extents_;  ///< per object, its segments' bounding box
   SurfaceLayers surface_layers_;  ///< where horizontal movable surfaces lie, for the slab search
   std::vector<std::vector<uint32_t>> object_cells_;  ///< run indices of each object's cells

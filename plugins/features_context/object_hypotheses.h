@@ -66,6 +66,10 @@ struct HypothesisConfig {
   /// The learned grouping's model (average linkage on its pair probabilities over the rules'
   /// grouping); nullptr groups by the rules alone.
   const GroupingModel* grouping_model = nullptr;
+  /// A blocker the pair model joins to a segment of the pushed object with at least this
+  /// probability (while the linkage kept them apart) is a likely piece of it, left out of
+  /// foreign_push_hits.
+  float likely_piece_min_probability = 0.5f;
   float pair_max_gap_m = 0.25f;  ///< training pairs: bounding boxes at most this far apart (the
                                  ///< model file records it and prediction uses that)
 };
@@ -80,6 +84,9 @@ struct ObjectHypothesis {
   int num_supporters = 0, num_load = 0;
   int lift_hits = 0;                   ///< other cells met moving up by lift_clearance
   std::array<int, 4> push_hits{};      ///< front, left, back, right (base frame)
+  /// push_hits without the blockers the pair model takes for likely pieces of this object
+  /// (HypothesisConfig::likely_piece_min_probability); push_hits under the rules' grouping.
+  std::array<int, 4> foreign_push_hits{};
   std::array<float, 4> push_free_m{};  ///< free travel to the nearest blocker, or clearance + voxel
   std::array<int, 4> push_hits_above{};  ///< the same sweep extended upwards (occlusion)
   std::array<int, 4> slab_hits{};        ///< cells of blockers' horizontal surfaces at most

@@ -60,8 +60,9 @@ json PhysicalMonotoneConstraints() {
   for (int label = kPushableForward; label <= kPushableRight; ++label) {
     const std::string direction(kPushDirections[label]);
     json& push = constraints[std::string(kLabelNames[label])];
-    for (const char* blocking : {"push_log_hits_", "push_log_hits_above_", "slab_log_hits_",
-                                 "prism_log_hits_", "occupancy_level_", "occupancy_above_"}) {
+    for (const char* blocking :
+         {"push_log_hits_", "push_log_hits_above_", "slab_log_hits_", "prism_log_hits_",
+          "foreign_log_hits_", "occupancy_level_", "occupancy_above_"}) {
       push[blocking + direction] = -1;
     }
     push["push_free_" + direction] = 1;

@@ -90,7 +90,8 @@ TEST_F(DiskFullTest, UploadsGet507ThenRecoverWhenSpaceReturns) {
   std::cout << "[ full     ] upload " << uploads << " got 507 after " << acked_.size()
             << " scans were stored: " << itest::BodyJson(*last).dump() << "\n";
 
-  // Full: reads go on, the stored scans are whole, more uploads get 507 again.
+  // Full: reads go on, the stored scans are whole, the same upload gets 507 again (the scenes
+  // vary in size, so a smaller one may still fit in the space the refused one did not get).
   auto health = client->Get("/healthz");
   EXPECT_TRUE(health && health->status == 200) << itest::Describe(health);
   for (const char* path : {"/v1/maps", "/v1/maps/disk-full/candidates?affordance=liftable",
@@ -100,8 +101,8 @@ TEST_F(DiskFullTest, UploadsGet507ThenRecoverWhenSpaceReturns) {
   }
   ExpectAckedWhole(*client, "while the disk is full");
   for (int i = 0; i < 3; ++i) {
-    EXPECT_TRUE(itest::IsError(Upload(*client, uploads + 1 + i), 507, "insufficient_storage"))
-        << "upload " << i << " more while full";
+    EXPECT_TRUE(itest::IsError(Upload(*client, uploads), 507, "insufficient_storage"))
+        << "upload " << uploads << " again while full, try " << i;
   }
 
   // Space returns: the next upload is stored.

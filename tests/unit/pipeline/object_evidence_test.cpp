@@ -318,6 +318,36 @@ TEST(ObjectEvidenceTest, ASeatUnderATableTopIsNeverGroupedWithIt) {
   EXPECT_EQ(beside[1], beside[2]);
 }
 
+/// The box top of a view holding a box top at 0.30 m under a table top at 0.73 m, and the table's
+/// leg 0.05 m ahead of the box, grouped by the rules or by a model that joins or parts every
+/// pair. The box is never grouped with the table: its top lies 0.43 m under the table top.
+ObjectHypothesis BoxBeforeALeg(const char* grouping) {
+  HandBuiltView scene = HeadView();
+  // In this order the linkage meets the pair of the top and its leg first.
+  scene.AddSegment(FacePoints({0.9f, -0.3f, 0.73f}, {1.7f, 0.3f, 0.73f}, Face::kTop));
+  scene.AddSegment(FacePoints({1.45f, 0.0f, 0.0f}, {1.45f, 0.04f, 0.72f}, Face::kFront));
+  scene.AddSegment(FacePoints({1.0f, -0.2f, 0.30f}, {1.4f, 0.2f, 0.30f}, Face::kTop));
+  const affmap_segmented_view view = scene.Abi();
+  const std::string name = grouping;
+  const ViewHypotheses h =
+      name == "rules" ? RuleHypotheses(view) : ModelHypotheses(view, name == "joining");
+  EXPECT_NE(h.segment_object[2], h.segment_object[1]) << grouping << ": the leg is not the box's";
+  return h.objects[h.segment_object[2]];
+}
+
+TEST(ObjectEvidenceTest, ABlockerThePairModelTakesForAPieceOfTheObjectIsNoForeignHit) {
+  const ObjectHypothesis joined = BoxBeforeALeg("joining");
+  EXPECT_GT(joined.push_hits[0], 0) << "the leg blocks the forward push";
+  EXPECT_EQ(joined.foreign_push_hits[0], 0) << "the model gives the leg and the box 1";
+  for (const char* grouping : {"parting", "rules"}) {
+    const ObjectHypothesis box = BoxBeforeALeg(grouping);
+    EXPECT_GT(box.push_hits[0], 0) << grouping;
+    for (int d = 0; d < 4; ++d) {
+      EXPECT_EQ(box.foreign_push_hits[d], box.push_hits[d]) << grouping << ", direction " << d;
+    }
+  }
+}
+
 /// The roles the rules give the -x faces of boxes [min, max] in one head-height view, in order.
 std::vector<SegmentRole> RolesOfFronts(
     const std::vector<std::pair<Eigen::Vector3f, Eigen::Vector3f>>& fronts) {

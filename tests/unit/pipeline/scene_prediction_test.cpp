@@ -95,7 +95,7 @@ TEST(ScenePredictionTest, ThePhysicalMonotoneSetNamesBuiltInFeatures) {
       ++constrained;
     }
   }
-  EXPECT_EQ(constrained, 4u * 9u + 3u);
+  EXPECT_EQ(constrained, 4u * 10u + 3u);
 }
 
 TEST(ScenePredictionTest, RowsOfScenesLabelledForDifferentProfilesAreRefused) {
