@@ -314,6 +314,7 @@ class HypothesisBuilder {
     const GroupingModel& model = *config_.grouping_model;
     const auto [pairs, rows] = PairRows(rules, adjacent, model.max_gap_m());
     UnionFind learned(stats_.size());
+    likely_pairs_.clear();
     if (pairs.empty()) return learned;
     const Eigen::VectorXf probabilities = model.Predict(rows);
     for (size_t i = 0; i < pairs.size(); ++i) {
@@ -574,13 +575,13 @@ class HypothesisBuilder {
     for (size_t s = 0; s < stats_.size(); ++s) outlines_[s] = ConvexOutline(std::move(means[s]));
   }
 
-  /// The free travel along u of object o's segments among a cell's entries to the nearest point
-  /// among a moved cell's entries of an object that may block it (as in MayBlock), and to the
-  /// nearest such point of a segment that is no likely piece of o (LikelyPieceOf); INFINITY
-  /// where nothing there blocks. Each segment moves as its outline from above, so that a
-  /// point beside its path (a chair back along a table's slanted edge) or over its own footprint
-  /// is not met, and a chair 0.09 m from a table and one 0.12 m away come out on the right sides
-  /// of a 0.10 m clearance.
+  /// The free travels (metres) along u of object o's segments among a cell's entries: any_m to
+  /// the nearest point among a moved cell's entries of an object that may block it (as in
+  /// MayBlock), foreign_m to the nearest such point of a segment that is no likely piece of o
+  /// (LikelyPieceOf); INFINITY where nothing there blocks. Each segment moves as its outline from
+  /// above, so that a point beside its path (a chair back along a table's slanted edge) or over its
+  /// own footprint is not met, and a chair 0.09 m from a table and one 0.12 m away come out on the
+  /// right sides of a 0.10 m clearance.
   Gaps GapsAlong(int o, std::span<const CellEntry> cell_entries,
                  std::span<const CellEntry> moved_entries, const Eigen::Vector2f& u) const {
     Gaps gaps;

@@ -1,7 +1,8 @@
 // Disk full: the data folder is an 8 MiB tmpfs holding a 4 MiB ballast file put there before
 // the server starts. Uploads go on until one gets 507 with the JSON error body; then every scan
-// answered 201 is still whole, reads keep working, further uploads keep getting 507 (not 5xx
-// of another kind), and once the ballast is deleted uploads succeed again. The database passes
+// answered 201 is still whole, reads keep working, the refused upload keeps getting 507 (not 5xx
+// of another kind), other uploads get 507 or are stored whole, and once the ballast is deleted
+// uploads succeed again. The database passes
 // integrity_check after the server stops. Mounting needs root (CAP_SYS_ADMIN): without it the
 // test skips.
 #include <gtest/gtest.h>
@@ -90,8 +91,9 @@ TEST_F(DiskFullTest, UploadsGet507ThenRecoverWhenSpaceReturns) {
   std::cout << "[ full     ] upload " << uploads << " got 507 after " << acked_.size()
             << " scans were stored: " << itest::BodyJson(*last).dump() << "\n";
 
-  // Full: reads go on, the stored scans are whole, the same upload gets 507 again (the scenes
-  // vary in size, so a smaller one may still fit in the space the refused one did not get).
+  // Full: reads go on, the stored scans are whole, the same upload gets 507 again. The scenes
+  // vary in size, so another may still fit in what is left: it gets 507 or is stored (and then
+  // checked whole with the rest), nothing else.
   auto health = client->Get("/healthz");
   EXPECT_TRUE(health && health->status == 200) << itest::Describe(health);
   for (const char* path : {"/v1/maps", "/v1/maps/disk-full/candidates?affordance=liftable",
@@ -104,6 +106,15 @@ TEST_F(DiskFullTest, UploadsGet507ThenRecoverWhenSpaceReturns) {
     EXPECT_TRUE(itest::IsError(Upload(*client, uploads), 507, "insufficient_storage"))
         << "upload " << uploads << " again while full, try " << i;
   }
+  const size_t stored_before_others = acked_.size();
+  for (int i = 0; i < 3; ++i) {
+    const auto other = Upload(*client, uploads + 1 + i);
+    EXPECT_TRUE(itest::IsError(other, 507, "insufficient_storage") ||
+                itest::IsJson(other, 201, "scan_created.schema.json"))
+        << "a different upload while full: " << itest::Describe(other);
+  }
+  std::cout << "[ full     ] " << acked_.size() - stored_before_others
+            << " of 3 different uploads stored while full\n";
 
   // Space returns: the next upload is stored.
   ASSERT_TRUE(std::filesystem::remove(ballast_));

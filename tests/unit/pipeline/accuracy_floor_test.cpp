@@ -53,8 +53,8 @@ TEST_P(AccuracyFloorTest, DefaultModelStaysAboveTheMeasuredFigures) {
   EXPECT_GE(table->average_weighted.recall, floor.min_weighted_recall) << shown.str();
 }
 
-// Measured (README, Accuracy): synthetic-office 80.6 / 82.7 positive, 93.5 / 93.1 weighted;
-// mosd-affordance 88.0 / 90.5 positive, 82.7 / 82.2 weighted.
+// Measured (README, Accuracy): synthetic-office 80.4 / 83.1 positive, 93.5 / 93.2 weighted;
+// mosd-affordance 87.9 / 89.8 positive, 82.1 / 81.6 weighted.
 INSTANTIATE_TEST_SUITE_P(
     SharedData, AccuracyFloorTest,
     ::testing::Values(AccuracyFloor{"synthetic-office", 0.80, 0.82, 0.93, 0.92},

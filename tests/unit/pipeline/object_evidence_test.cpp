@@ -318,10 +318,11 @@ TEST(ObjectEvidenceTest, ASeatUnderATableTopIsNeverGroupedWithIt) {
   EXPECT_EQ(beside[1], beside[2]);
 }
 
-/// The box top of a view holding a box top at 0.30 m under a table top at 0.73 m, and the table's
-/// leg 0.05 m ahead of the box, grouped by the rules or by a model that joins or parts every
-/// pair. The box is never grouped with the table: its top lies 0.43 m under the table top.
-ObjectHypothesis BoxBeforeALeg(const char* grouping) {
+/// A view of a box top at 0.30 m (segment 2) under a table top at 0.73 m (segment 0), and the
+/// table's leg (segment 1) 0.05 m ahead of the box, grouped by the rules or by a model that
+/// joins or parts every pair. The box is never grouped with the table: its top lies 0.43 m under
+/// the table top.
+ViewHypotheses BoxBeforeALeg(const char* grouping) {
   HandBuiltView scene = HeadView();
   // In this order the linkage meets the pair of the top and its leg first.
   scene.AddSegment(FacePoints({0.9f, -0.3f, 0.73f}, {1.7f, 0.3f, 0.73f}, Face::kTop));
@@ -332,15 +333,21 @@ ObjectHypothesis BoxBeforeALeg(const char* grouping) {
   const ViewHypotheses h =
       name == "rules" ? RuleHypotheses(view) : ModelHypotheses(view, name == "joining");
   EXPECT_NE(h.segment_object[2], h.segment_object[1]) << grouping << ": the leg is not the box's";
-  return h.objects[h.segment_object[2]];
+  return h;
 }
 
 TEST(ObjectEvidenceTest, ABlockerThePairModelTakesForAPieceOfTheObjectIsNoForeignHit) {
-  const ObjectHypothesis joined = BoxBeforeALeg("joining");
-  EXPECT_GT(joined.push_hits[0], 0) << "the leg blocks the forward push";
-  EXPECT_EQ(joined.foreign_push_hits[0], 0) << "the model gives the leg and the box 1";
+  const ViewHypotheses joined = BoxBeforeALeg("joining");
+  const ObjectHypothesis& joined_box = joined.objects[joined.segment_object[2]];
+  const ObjectHypothesis& joined_table = joined.objects[joined.segment_object[1]];
+  ASSERT_EQ(joined.segment_object[0], joined.segment_object[1]) << "the leg is the top's";
+  EXPECT_GT(joined_box.push_hits[0], 0) << "the leg blocks the box's forward push";
+  EXPECT_EQ(joined_box.foreign_push_hits[0], 0) << "the model gives the leg and the box near 1";
+  EXPECT_GT(joined_table.push_hits[2], 0) << "the box blocks the leg's backward push";
+  EXPECT_EQ(joined_table.foreign_push_hits[2], 0) << "and is a likely piece of the table too";
   for (const char* grouping : {"parting", "rules"}) {
-    const ObjectHypothesis box = BoxBeforeALeg(grouping);
+    const ViewHypotheses h = BoxBeforeALeg(grouping);
+    const ObjectHypothesis& box = h.objects[h.segment_object[2]];
     EXPECT_GT(box.push_hits[0], 0) << grouping;
     for (int d = 0; d < 4; ++d) {
       EXPECT_EQ(box.foreign_push_hits[d], box.push_hits[d]) << grouping << ", direction " << d;
