@@ -2,6 +2,7 @@
 
 #include <bit>
 #include <cstring>
+#include <limits>
 #include <new>
 #include <string>
 #include <vector>
@@ -43,7 +44,7 @@ void ForEachFloat(const PcdField& field, const PointData& data, size_t f, size_t
 }
 
 void FillChannel(const PcdField& field, FieldRole role, size_t f, const PointData& data,
-                 Cloud& cloud, size_t& negative_labels) {
+                 Cloud& cloud, size_t& invalid_labels) {
   const size_t n = cloud.points.size();
   switch (role) {
     case FieldRole::kX:
@@ -65,8 +66,10 @@ void FillChannel(const PcdField& field, FieldRole role, size_t f, const PointDat
       cloud.label.resize(n);
       ForEachValue(data, f, n, [&](size_t i, const uint8_t* p) {
         const double value = LoadScalar(p, field.scalar, false);
-        negative_labels += value < 0 ? 1 : 0;
-        cloud.label[i] = value < 0 ? 0u : static_cast<uint32_t>(value);
+        // Negative, or beyond uint32 (a 64-bit label): no object id.
+        const bool valid = value >= 0 && value <= std::numeric_limits<uint32_t>::max();
+        invalid_labels += valid ? 0 : 1;
+        cloud.label[i] = valid ? static_cast<uint32_t>(value) : 0u;
       });
       break;
     case FieldRole::kNormalX:
@@ -101,12 +104,13 @@ Cloud BuildCloud(const PcdHeader& header, const PointData& data,
                  const std::vector<FieldRole>& roles, std::vector<std::string>& warnings) {
   Cloud cloud;
   cloud.points.resize(header.points);
-  size_t negative_labels = 0;
+  size_t invalid_labels = 0;
   for (size_t f = 0; f < header.fields.size(); ++f) {
-    FillChannel(header.fields[f], roles[f], f, data, cloud, negative_labels);
+    FillChannel(header.fields[f], roles[f], f, data, cloud, invalid_labels);
   }
-  if (negative_labels > 0) {
-    warnings.push_back(std::to_string(negative_labels) + " negative labels read as 0 (none)");
+  if (invalid_labels > 0) {
+    warnings.push_back(std::to_string(invalid_labels) +
+                       " labels negative or over 4294967295 read as 0 (none)");
   }
   SetShape(header, cloud, warnings);
   return cloud;

@@ -129,11 +129,19 @@ TEST(PcdFieldsTest, LabelsOfAnyIntegerTypeNegativeOnesReadAsNone) {
             "0 0 1 5\n0 0 2 -1\n0 0 3 127\n"));
   ASSERT_TRUE(decoded.ok()) << decoded.status().ToString();
   EXPECT_EQ(decoded->cloud.label, (std::vector<uint32_t>{5, 0, 127}));
-  EXPECT_NE(decoded->info.warnings.back().find("1 negative labels"), std::string::npos);
+  EXPECT_NE(decoded->info.warnings.back().find("1 labels negative"), std::string::npos);
   Result<Cloud> wide = DecodeCloud(Bytes(
       "FIELDS x y z label\nSIZE 4 4 4 8\nTYPE F F F U\nWIDTH 1\nDATA ascii\n0 0 1 4000000000\n"));
   ASSERT_TRUE(wide.ok()) << wide.status().ToString();
   EXPECT_EQ(wide->label, std::vector<uint32_t>{4000000000u});
+  // Beyond uint32 (the fuzzer's find: a cast out of range is undefined behaviour).
+  Result<DecodedCloud> beyond = DecodeCloudWithInfo(
+      Bytes("FIELDS x y z label\nSIZE 4 4 4 8\nTYPE F F F U\nWIDTH 1\nDATA ascii\n"
+            "0 0 1 13553200000000000000\n"));
+  ASSERT_TRUE(beyond.ok()) << beyond.status().ToString();
+  EXPECT_EQ(beyond->cloud.label, std::vector<uint32_t>{0u});
+  ASSERT_FALSE(beyond->info.warnings.empty());
+  EXPECT_NE(beyond->info.warnings.back().find("1 labels negative or over"), std::string::npos);
 }
 
 TEST(PcdFieldsTest, DoubleAndIntegerCoordinates) {
