@@ -307,26 +307,32 @@ class HypothesisBuilder {
     return apart;
   }
 
-  /// The learned grouping: average linkage on the model's probabilities of the nearby pairs,
-  /// each of which it also keeps in likely_pairs_ when at least likely_piece_min_probability.
-  UnionFind LearnedComponents(UnionFind& rules,
-                              std::span<const std::pair<uint32_t, uint32_t>> adjacent) {
+  /// The learned grouping and the pairs it leaves as likely pieces of one another.
+  struct LearnedGrouping {
+    UnionFind components;
+    std::vector<SegmentPair> likely_pairs;  ///< at least likely_piece_min_probability
+  };
+
+  /// The learned grouping: average linkage on the model's probabilities of the nearby pairs.
+  LearnedGrouping LearnedComponents(UnionFind& rules,
+                                    std::span<const std::pair<uint32_t, uint32_t>> adjacent) {
     const GroupingModel& model = *config_.grouping_model;
     const auto [pairs, rows] = PairRows(rules, adjacent, model.max_gap_m());
-    UnionFind learned(stats_.size());
-    likely_pairs_.clear();
+    LearnedGrouping learned{UnionFind(stats_.size()), {}};
     if (pairs.empty()) return learned;
     const Eigen::VectorXf probabilities = model.Predict(rows);
     for (size_t i = 0; i < pairs.size(); ++i) {
       if (probabilities[static_cast<Eigen::Index>(i)] >= config_.likely_piece_min_probability) {
-        likely_pairs_.push_back(pairs[i]);
+        learned.likely_pairs.push_back(pairs[i]);
       }
     }
     const std::vector<SegmentPair> apart = SurfacesOverSurfaces();
     const std::vector<int> cluster = AverageLinkage(
         stats_.size(), pairs, std::span<const float>(probabilities.data(), pairs.size()),
         model.link_threshold(), apart);
-    for (uint32_t s = 0; s < stats_.size(); ++s) learned.Join(static_cast<int>(s), cluster[s]);
+    for (uint32_t s = 0; s < stats_.size(); ++s) {
+      learned.components.Join(static_cast<int>(s), cluster[s]);
+    }
     return learned;
   }
 
@@ -334,7 +340,12 @@ class HypothesisBuilder {
     std::vector<std::pair<uint32_t, uint32_t>> support;  // (lower, upper)
     const auto adjacent = AdjacentPairs(grid_, stats_.size());
     UnionFind components = RuleComponents(adjacent, support);
-    if (config_.grouping_model != nullptr) components = LearnedComponents(components, adjacent);
+    std::vector<SegmentPair> likely_pairs;
+    if (config_.grouping_model != nullptr) {
+      LearnedGrouping learned = LearnedComponents(components, adjacent);
+      components = std::move(learned.components);
+      likely_pairs = std::move(learned.likely_pairs);
+    }
     std::unordered_map<int, int> object_of_root;
     out_.segment_object.assign(stats_.size(), -1);
     for (uint32_t s = 0; s < stats_.size(); ++s) {
@@ -349,7 +360,7 @@ class HypothesisBuilder {
     }
     supporters_.assign(out_.objects.size(), {});
     load_.assign(out_.objects.size(), {});
-    CollectLikelyPieces();
+    CollectLikelyPieces(likely_pairs);
     extents_ = ObjectExtents();
     const std::vector<Eigen::AlignedBox3f>& extents = extents_;
     // Per upper object: the area its contacts share with it from above, and what they are on.
@@ -378,9 +389,9 @@ class HypothesisBuilder {
 
   /// For each segment, the other objects the pair model takes it for a likely piece of: those
   /// holding a segment it pairs with at likely_piece_min_probability or more.
-  void CollectLikelyPieces() {
+  void CollectLikelyPieces(std::span<const SegmentPair> likely_pairs) {
     likely_piece_of_.assign(stats_.size(), {});
-    for (const SegmentPair& pair : likely_pairs_) {
+    for (const SegmentPair& pair : likely_pairs) {
       const int object_a = out_.segment_object[pair.a], object_b = out_.segment_object[pair.b];
       if (object_a == object_b) continue;
       likely_piece_of_[pair.a].push_back(object_b);
@@ -784,8 +795,6 @@ class HypothesisBuilder {
   int slab_layers_;  ///< the layers a slab of slab_thickness_m reaches over a cell
   ViewHypotheses out_;
   std::vector<std::set<int>> supporters_, load_;
-  std::vector<SegmentPair> likely_pairs_;          ///< nearby pairs the pair model gives at least
-                                                   ///< likely_piece_min_probability
   std::vector<std::vector<int>> likely_piece_of_;  ///< per segment, see CollectLikelyPieces
   std::vector<Eigen::AlignedBox3f> extents_;  ///< per object, its segments' bounding box
   SurfaceLayers surface_layers_;  ///< where horizontal movable surfaces lie, for the slab search

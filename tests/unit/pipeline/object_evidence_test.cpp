@@ -224,19 +224,26 @@ std::vector<Eigen::Vector3f> CylinderFront(const Eigen::Vector2f& centre, float 
   return points;
 }
 
-/// A grouping model that joins every nearby pair (probabilities near 1), or parts every pair.
-GroupingModel ConstantModel(bool same_object) {
+/// A grouping model that gives every nearby pair the same probability and links the pairs at
+/// link_threshold or more.
+GroupingModel UniformModel(float probability, float link_threshold) {
   const auto columns = static_cast<Eigen::Index>(PairFeatureNames().size());
   const Eigen::MatrixXf rows = Eigen::MatrixXf::Random(8, columns);
-  const gbt::TargetMatrix same = gbt::TargetMatrix::Constant(8, 1, same_object ? 1 : 0);
   gbt::BoostOptions options;
   options.num_trees = 1;
+  gbt::Model trees = gbt::TrainModel(rows, gbt::TargetMatrix::Constant(8, 1, 1), options);
+  trees.labels[0].base_score = std::log(probability / (1.0f - probability));
+  for (gbt::TreeNode& node : trees.labels[0].trees[0].nodes) node.value = 0.0f;
   GroupingModel model;
   std::string error;
-  const auto file = GroupingModelToJson(gbt::TrainModel(rows, same, options), 0.3f, 0.25f,
-                                        nlohmann::json::object());
+  const auto file = GroupingModelToJson(trees, link_threshold, 0.25f, nlohmann::json::object());
   if (!model.Load(file, &error)) ADD_FAILURE() << error;
   return model;
+}
+
+/// A grouping model that joins every nearby pair (probability 0.99), or parts every pair (0.01).
+GroupingModel ConstantModel(bool same_object) {
+  return UniformModel(same_object ? 0.99f : 0.01f, 0.3f);
 }
 
 /// The hypotheses of a view under a grouping model that parts (or joins) every pair.
@@ -352,6 +359,28 @@ TEST(ObjectEvidenceTest, ABlockerThePairModelTakesForAPieceOfTheObjectIsNoForeig
     for (int d = 0; d < 4; ++d) {
       EXPECT_EQ(box.foreign_push_hits[d], box.push_hits[d]) << grouping << ", direction " << d;
     }
+  }
+}
+
+TEST(ObjectEvidenceTest, ABlockerIsALikelyPieceFromTheThresholdOn) {
+  // Every pair at one probability, none linked: the leg stays apart from the box and blocks its
+  // forward push; it is foreign below likely_piece_min_probability and a likely piece from it on.
+  const HypothesisConfig defaults;
+  ASSERT_FLOAT_EQ(defaults.likely_piece_min_probability, 0.5f);
+  for (const float probability : {0.45f, 0.55f}) {
+    const GroupingModel model = UniformModel(probability, 1.0f);  // links none
+    HypothesisConfig config;
+    config.grouping_model = &model;
+    HandBuiltView scene = HeadView();
+    scene.AddSegment(FacePoints({1.45f, 0.0f, 0.0f}, {1.45f, 0.04f, 0.72f}, Face::kFront));
+    scene.AddSegment(FacePoints({1.0f, -0.2f, 0.30f}, {1.4f, 0.2f, 0.30f}, Face::kTop));
+    const affmap_segmented_view view = scene.Abi();
+    const ViewHypotheses h = BuildHypotheses(view, ComputeSegmentStats(view), {}, config);
+    ASSERT_NE(h.segment_object[0], h.segment_object[1]) << probability;
+    const ObjectHypothesis& box = h.objects[h.segment_object[1]];
+    EXPECT_GT(box.push_hits[0], 0) << probability;
+    const int expected = probability < 0.5f ? box.push_hits[0] : 0;
+    EXPECT_EQ(box.foreign_push_hits[0], expected) << probability;
   }
 }
 
