@@ -307,10 +307,11 @@ class HypothesisBuilder {
     return apart;
   }
 
-  /// The learned grouping and the pairs it leaves as likely pieces of one another.
+  /// The learned grouping, and the nearby pairs the model gives likely_piece_min_probability or
+  /// more, linked or not (CollectLikelyPieces keeps those left in two objects).
   struct LearnedGrouping {
     UnionFind components;
-    std::vector<SegmentPair> likely_pairs;  ///< at least likely_piece_min_probability
+    std::vector<SegmentPair> likely_pairs;
   };
 
   /// The learned grouping: average linkage on the model's probabilities of the nearby pairs.

@@ -364,10 +364,11 @@ TEST(ObjectEvidenceTest, ABlockerThePairModelTakesForAPieceOfTheObjectIsNoForeig
 
 TEST(ObjectEvidenceTest, ABlockerIsALikelyPieceFromTheThresholdOn) {
   // Every pair at one probability, none linked: the leg stays apart from the box and blocks its
-  // forward push; it is foreign below likely_piece_min_probability and a likely piece from it on.
+  // forward push; it is foreign below likely_piece_min_probability and a likely piece from it on
+  // (0.5 itself: the model's log-odds are 0).
   const HypothesisConfig defaults;
   ASSERT_FLOAT_EQ(defaults.likely_piece_min_probability, 0.5f);
-  for (const float probability : {0.45f, 0.55f}) {
+  for (const float probability : {0.45f, 0.5f, 0.55f}) {
     const GroupingModel model = UniformModel(probability, 1.0f);  // links none
     HypothesisConfig config;
     config.grouping_model = &model;
@@ -379,7 +380,7 @@ TEST(ObjectEvidenceTest, ABlockerIsALikelyPieceFromTheThresholdOn) {
     ASSERT_NE(h.segment_object[0], h.segment_object[1]) << probability;
     const ObjectHypothesis& box = h.objects[h.segment_object[1]];
     EXPECT_GT(box.push_hits[0], 0) << probability;
-    const int expected = probability < 0.5f ? box.push_hits[0] : 0;
+    const int expected = probability >= 0.5f ? 0 : box.push_hits[0];
     EXPECT_EQ(box.foreign_push_hits[0], expected) << probability;
   }
 }
