@@ -109,8 +109,8 @@ Cloud BuildCloud(const PcdHeader& header, const PointData& data,
     FillChannel(header.fields[f], roles[f], f, data, cloud, invalid_labels);
   }
   if (invalid_labels > 0) {
-    warnings.push_back(std::to_string(invalid_labels) +
-                       " labels negative or over 4294967295 read as 0 (none)");
+    warnings.push_back(std::to_string(invalid_labels) + " labels negative or over " +
+                       std::to_string(std::numeric_limits<uint32_t>::max()) + " read as 0 (none)");
   }
   SetShape(header, cloud, warnings);
   return cloud;

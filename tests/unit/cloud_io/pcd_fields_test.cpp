@@ -141,7 +141,8 @@ TEST(PcdFieldsTest, LabelsOfAnyIntegerTypeNegativeOnesReadAsNone) {
   ASSERT_TRUE(beyond.ok()) << beyond.status().ToString();
   EXPECT_EQ(beyond->cloud.label, std::vector<uint32_t>{0u});
   ASSERT_FALSE(beyond->info.warnings.empty());
-  EXPECT_NE(beyond->info.warnings.back().find("1 labels negative or over"), std::string::npos);
+  EXPECT_NE(beyond->info.warnings.back().find("1 labels negative or over 4294967295 read as 0"),
+            std::string::npos);
 }
 
 TEST(PcdFieldsTest, DoubleAndIntegerCoordinates) {

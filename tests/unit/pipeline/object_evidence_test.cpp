@@ -325,16 +325,25 @@ TEST(ObjectEvidenceTest, ASeatUnderATableTopIsNeverGroupedWithIt) {
   EXPECT_EQ(beside[1], beside[2]);
 }
 
+/// A head-height view of a box top at 0.30 m and a table's leg 0.05 m beyond it (+x), after the
+/// table top at 0.73 m over both when with_top (first, so that the linkage meets the pair of
+/// the top and its leg first). The box is the last segment, the leg the one before it.
+HandBuiltView LegBehindABox(bool with_top) {
+  HandBuiltView scene = HeadView();
+  if (with_top) {
+    scene.AddSegment(FacePoints({0.9f, -0.3f, 0.73f}, {1.7f, 0.3f, 0.73f}, Face::kTop));
+  }
+  scene.AddSegment(FacePoints({1.45f, 0.0f, 0.0f}, {1.45f, 0.04f, 0.72f}, Face::kFront));
+  scene.AddSegment(FacePoints({1.0f, -0.2f, 0.30f}, {1.4f, 0.2f, 0.30f}, Face::kTop));
+  return scene;
+}
+
 /// A view of a box top at 0.30 m (segment 2) under a table top at 0.73 m (segment 0), and the
 /// table's leg (segment 1) 0.05 m ahead of the box, grouped by the rules or by a model that
 /// joins or parts every pair. The box is never grouped with the table: its top lies 0.43 m under
 /// the table top.
 ViewHypotheses BoxBeforeALeg(const char* grouping) {
-  HandBuiltView scene = HeadView();
-  // In this order the linkage meets the pair of the top and its leg first.
-  scene.AddSegment(FacePoints({0.9f, -0.3f, 0.73f}, {1.7f, 0.3f, 0.73f}, Face::kTop));
-  scene.AddSegment(FacePoints({1.45f, 0.0f, 0.0f}, {1.45f, 0.04f, 0.72f}, Face::kFront));
-  scene.AddSegment(FacePoints({1.0f, -0.2f, 0.30f}, {1.4f, 0.2f, 0.30f}, Face::kTop));
+  const HandBuiltView scene = LegBehindABox(true);
   const affmap_segmented_view view = scene.Abi();
   const std::string name = grouping;
   const ViewHypotheses h =
@@ -372,9 +381,7 @@ TEST(ObjectEvidenceTest, ABlockerIsALikelyPieceFromTheThresholdOn) {
     const GroupingModel model = UniformModel(probability, 1.0f);  // links none
     HypothesisConfig config;
     config.grouping_model = &model;
-    HandBuiltView scene = HeadView();
-    scene.AddSegment(FacePoints({1.45f, 0.0f, 0.0f}, {1.45f, 0.04f, 0.72f}, Face::kFront));
-    scene.AddSegment(FacePoints({1.0f, -0.2f, 0.30f}, {1.4f, 0.2f, 0.30f}, Face::kTop));
+    const HandBuiltView scene = LegBehindABox(false);
     const affmap_segmented_view view = scene.Abi();
     const ViewHypotheses h = BuildHypotheses(view, ComputeSegmentStats(view), {}, config);
     ASSERT_NE(h.segment_object[0], h.segment_object[1]) << probability;
