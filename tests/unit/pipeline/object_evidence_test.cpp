@@ -325,9 +325,9 @@ TEST(ObjectEvidenceTest, ASeatUnderATableTopIsNeverGroupedWithIt) {
   EXPECT_EQ(beside[1], beside[2]);
 }
 
-/// A head-height view of a box top at 0.30 m and a table's leg 0.05 m beyond it (+x), after the
-/// table top at 0.73 m over both when with_top (first, so that the linkage meets the pair of
-/// the top and its leg first). The box is the last segment, the leg the one before it.
+/// A head-height view of a table's leg 0.05 m beyond (+x) a box top at 0.30 m. With with_top a
+/// table top at 0.73 m over both comes first, so that the linkage meets the top and its leg
+/// first. The box is the last segment, the leg the one before: 2 and 1 with the top, else 1, 0.
 HandBuiltView LegBehindABox(bool with_top) {
   HandBuiltView scene = HeadView();
   if (with_top) {
