@@ -49,6 +49,9 @@ file(WRITE ${CMAKE_BINARY_DIR}/sanitized-tests.txt "${sanitized_lines}\n")
 add_test(NAME cli_train_also_train
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/train_also_train.sh $<TARGET_FILE:affmap>)
 set_tests_properties(cli_train_also_train PROPERTIES TIMEOUT 300 LABELS cli)
+add_test(NAME cli_train_members
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/train_members.sh $<TARGET_FILE:affmap>)
+set_tests_properties(cli_train_members PROPERTIES TIMEOUT 300 LABELS cli)
 add_test(NAME cli_train_grouping
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/train_grouping.sh $<TARGET_FILE:affmap>)
 set_tests_properties(cli_train_grouping PROPERTIES TIMEOUT 300 LABELS cli)

@@ -2,6 +2,7 @@
 add_library(affmap_learning STATIC
   classifier.cpp
   cross_validation.cpp
+  ensemble.cpp
   fold_assignment.cpp
   metrics.cpp
   metrics_report.cpp

@@ -1,6 +1,7 @@
 #include "learning/cross_validation.h"
 
 #include "learning/classifier.h"
+#include "learning/ensemble.h"
 
 namespace affmap {
 namespace {
@@ -14,20 +15,12 @@ std::vector<Eigen::Index> RowsWhere(const std::vector<int>& fold_of_row, int fol
   return rows;
 }
 
-/// The entries of values at rows, in their order.
-template <typename T>
-std::vector<T> Select(const std::vector<T>& values, const std::vector<Eigen::Index>& rows) {
-  std::vector<T> selected;
-  selected.reserve(rows.size());
-  for (Eigen::Index row : rows) selected.push_back(values[static_cast<size_t>(row)]);
-  return selected;
-}
-
 /// What one fold needs besides the rows.
 struct FoldSetup {
   const affmap_plugin_descriptor* descriptor;
   const nlohmann::json& options;
   PriorSource prior;
+  int num_members;
 };
 
 Status CheckSizes(const Eigen::MatrixXf& features, const std::vector<LabelTruth>& targets,
@@ -40,26 +33,25 @@ Status CheckSizes(const Eigen::MatrixXf& features, const std::vector<LabelTruth>
                                                  " group ids: one of each per row");
 }
 
-/// Trains on every fold but one and writes the held-out fold's probabilities into out_of_fold,
-/// shifted by the training rows' offsets when setup.prior is kScoredRows.
+/// Trains every member on every fold but one and writes the held-out fold's probabilities (the
+/// members' mean log-odds) into out_of_fold, shifted by the members' mean prior offsets.
 Status RunFold(const Eigen::MatrixXf& features, const std::vector<LabelTruth>& targets,
                const std::vector<int>& group_of_row, const std::vector<int>& fold_of_row, int fold,
                const FoldSetup& setup, std::vector<LabelProbabilities>* out_of_fold) {
-  Result<Classifier> classifier = Classifier::Create(setup.descriptor);
-  if (!classifier.ok()) return classifier.status();
   const std::vector<Eigen::Index> train_rows = RowsWhere(fold_of_row, fold, false);
   const std::vector<Eigen::Index> test_rows = RowsWhere(fold_of_row, fold, true);
-  const Eigen::MatrixXf train_features = features(train_rows, Eigen::all);
-  const std::vector<LabelTruth> train_targets = Select(targets, train_rows);
-  Status trained = classifier->Train(train_features, train_targets, setup.options);
-  if (!trained.ok()) {
-    return Status(trained.code(), "fold " + std::to_string(fold) + ": " + trained.message());
+  Result<TrainedMembers> members =
+      TrainMembers(features, targets, group_of_row, train_rows, setup.num_members, setup.descriptor,
+                   setup.options, setup.prior);
+  if (!members.ok()) {
+    return Status(members.status().code(),
+                  "fold " + std::to_string(fold) + ": " + members.status().message());
   }
   const Eigen::MatrixXf test_features = features(test_rows, Eigen::all);
-  Result<std::vector<LabelProbabilities>> predicted = classifier->Predict(test_features);
+  Result<std::vector<LabelProbabilities>> predicted =
+      PredictMeanLogOdds(members->classifiers, test_features);
   if (!predicted.ok()) return predicted.status();
-  ApplyLogOddsOffsets(PriorOffsets(setup.prior, train_targets, Select(group_of_row, train_rows)),
-                      &*predicted);
+  ApplyLogOddsOffsets(members->offsets, &*predicted);
   for (size_t i = 0; i < test_rows.size(); ++i) {
     (*out_of_fold)[static_cast<size_t>(test_rows[i])] = (*predicted)[i];
   }
@@ -94,7 +86,8 @@ Result<CrossValidationResult> CrossValidate(const Eigen::MatrixXf& features,
   result.out_of_fold.assign(targets.size(), LabelProbabilities{});
   for (int fold = 0; fold < num_folds; ++fold) {
     Status status = RunFold(features, targets, group_of_row, result.fold_of_row, fold,
-                            FoldSetup{classifier, options, prior}, &result.out_of_fold);
+                            FoldSetup{classifier, options, prior, MembersOfGroups(group_of_row)},
+                            &result.out_of_fold);
     if (!status.ok()) return status;
   }
   Result<Table2> table = ScoreTestedRows(targets, result);

@@ -37,6 +37,8 @@ struct CrossValidationResult {
 /// cols; targets and group_of_row (e.g. scene index, negative for train-only rows) have one entry
 /// per row. With PriorSource::kScoredRows each fold's output is shifted to the label frequencies
 /// of that fold's scored training rows (ScoredPriorOffsets), as the final model's would be.
+/// Train-only rows of groups -1, -2, ... -K (TrainOnlyGroupOfMember) make each fold train K
+/// members, one per group, and predict their mean log-odds (TrainMembers, PredictMeanLogOdds).
 Result<CrossValidationResult> CrossValidate(
     const Eigen::MatrixXf& features, const std::vector<LabelTruth>& targets,
     const std::vector<int>& group_of_row, int num_folds, const affmap_plugin_descriptor* classifier,

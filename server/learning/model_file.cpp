@@ -48,10 +48,12 @@ Status CheckFormat(const json& j) {
     return MissingOrMistyped("format_version", "an integer");
   }
   const int version = j.at("format_version").get<int>();
-  if (version != kModelFileFormatVersion) {
+  if (version != kModelFileFormatVersion && version != kEnsembleModelFileFormatVersion) {
     return Status(ErrorCode::kUnsupported, "model file format_version " + std::to_string(version) +
                                                " is not supported (this build reads " +
-                                               std::to_string(kModelFileFormatVersion) + ")");
+                                               std::to_string(kModelFileFormatVersion) + " and " +
+                                               std::to_string(kEnsembleModelFileFormatVersion) +
+                                               ")");
   }
   return Status::Ok();
 }
@@ -148,6 +150,27 @@ Status ReadResults(const json& j, ModelFile* model) {
   return Status::Ok();
 }
 
+/// The members of a version 2 file (two or more objects, the first also its parameters); a
+/// version 1 file has none.
+Status ReadMembers(const json& j, ModelFile* model) {
+  const bool ensemble = j.at("format_version").get<int>() == kEnsembleModelFileFormatVersion;
+  if (!ensemble) {
+    if (j.contains("members")) {
+      return MissingOrMistyped("members", "absent in a format_version 1 file");
+    }
+    return Status::Ok();
+  }
+  const auto is_object = [](const json& member) { return member.is_object(); };
+  if (!j.contains("members") || !j.at("members").is_array() || j.at("members").size() < 2 ||
+      !std::all_of(j.at("members").begin(), j.at("members").end(), is_object)) {
+    return MissingOrMistyped("members",
+                             "an array of two or more objects in a format_version 2 file");
+  }
+  model->members = j.at("members").get<std::vector<json>>();
+  model->parameters = model->members.front();
+  return Status::Ok();
+}
+
 /// The optional per-label offsets; zeros when the file has none.
 Status ReadLogOddsOffsets(const json& j, ModelFile* model) {
   if (!j.contains("log_odds_offsets")) return Status::Ok();
@@ -169,28 +192,35 @@ Status ReadLogOddsOffsets(const json& j, ModelFile* model) {
 }  // namespace
 
 nlohmann::json ModelFileToJson(const ModelFile& model) {
-  return {{"format", kModelFileFormat},
-          {"format_version", kModelFileFormatVersion},
-          {"classifier", {{"name", model.classifier_name}, {"version", model.classifier_version}}},
-          {"feature_names", model.feature_names},
-          {"labels", model.labels},
-          {"robot_profile", RobotProfileToJson(model.robot_profile)},
-          {"entropy_form", model.entropy_form},
-          {"training",
-           {{"scenes", model.training.scenes},
-            {"segments", model.training.segments},
-            {"created_at", model.training.created_at}}},
-          {"metrics", model.metrics},
-          {"parameters", model.parameters},
-          {"log_odds_offsets", model.log_odds_offsets},
-          {"pipeline", model.pipeline}};
+  const bool ensemble = model.members.size() >= 2;
+  json file = {
+      {"format", kModelFileFormat},
+      {"format_version", ensemble ? kEnsembleModelFileFormatVersion : kModelFileFormatVersion},
+      {"classifier", {{"name", model.classifier_name}, {"version", model.classifier_version}}},
+      {"feature_names", model.feature_names},
+      {"labels", model.labels},
+      {"robot_profile", RobotProfileToJson(model.robot_profile)},
+      {"entropy_form", model.entropy_form},
+      {"training",
+       {{"scenes", model.training.scenes},
+        {"segments", model.training.segments},
+        {"created_at", model.training.created_at}}},
+      {"metrics", model.metrics},
+      {"parameters", model.parameters},
+      {"log_odds_offsets", model.log_odds_offsets},
+      {"pipeline", model.pipeline}};
+  if (ensemble) {
+    file["parameters"] = model.members.front();
+    file["members"] = model.members;
+  }
+  return file;
 }
 
 Result<ModelFile> ModelFileFromJson(const nlohmann::json& model_json) {
   if (Status status = CheckFormat(model_json); !status.ok()) return status;
   ModelFile model;
-  for (auto read :
-       {&ReadClassifier, &ReadLayout, &ReadProfileAndEntropy, &ReadResults, &ReadLogOddsOffsets}) {
+  for (auto read : {&ReadClassifier, &ReadLayout, &ReadProfileAndEntropy, &ReadResults,
+                    &ReadMembers, &ReadLogOddsOffsets}) {
     if (Status status = read(model_json, &model); !status.ok()) return status;
   }
   if (Status status = ReadTraining(model_json, &model.training); !status.ok()) return status;

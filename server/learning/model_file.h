@@ -16,8 +16,11 @@ namespace affmap {
 
 /// The value of "format" in every model file.
 inline constexpr std::string_view kModelFileFormat = "affmap-model";
-/// The format version this code writes and reads.
+/// The format version this code writes for one classifier, and reads.
 inline constexpr int kModelFileFormatVersion = 1;
+/// The format version of a model that averages several classifiers ("members"); this code
+/// reads it too. Builds that know only version 1 refuse it instead of using one member.
+inline constexpr int kEnsembleModelFileFormatVersion = 2;
 
 /// Where a model's training data came from.
 struct ModelTrainingInfo {
@@ -37,6 +40,10 @@ struct ModelFile {
   ModelTrainingInfo training;
   nlohmann::json metrics = nlohmann::json::object();     ///< Table2ToJson of the evaluation, or {}
   nlohmann::json parameters = nlohmann::json::object();  ///< the classifier plugin's own object
+  /// Two or more: the model is the mean of these classifiers' log-odds (each the plugin's own
+  /// object, trained as ensemble.h describes) and parameters is the first of them. Empty for
+  /// one classifier.
+  std::vector<nlohmann::json> members;
   /// Added to the classifier's log-odds of each label before use (a prior shift, see
   /// prior_shift.h); all zero in files that predate it.
   LogOddsOffsets log_odds_offsets{};

@@ -2,6 +2,8 @@
 
 #include <string_view>
 
+#include "learning/ensemble.h"
+
 namespace affmap {
 
 /// Defined in the generated embedded_model.cpp (empty when the build had no default model).
@@ -19,16 +21,25 @@ Result<AffordanceModel> AffordanceModel::Create(ModelFile model,
                   "model needs classifier " + model.classifier_name + ", this build has " +
                       (descriptor == nullptr ? "no such plugin" : descriptor->name));
   }
-  auto classifier = Classifier::Create(descriptor);
-  if (!classifier.ok()) return classifier.status();
-  if (Status loaded = classifier->Load(model.parameters); !loaded.ok()) return loaded;
-  return AffordanceModel(std::move(model), std::move(classifier).value());
+  std::vector<Classifier> classifiers;
+  const std::vector<nlohmann::json> single{model.parameters};
+  const std::vector<nlohmann::json>& parameters = model.members.empty() ? single : model.members;
+  for (size_t member = 0; member < parameters.size(); ++member) {
+    auto classifier = Classifier::Create(descriptor);
+    if (!classifier.ok()) return classifier.status();
+    if (Status loaded = classifier->Load(parameters[member]); !loaded.ok()) {
+      if (model.members.empty()) return loaded;
+      return Status(loaded.code(), "member " + std::to_string(member) + ": " + loaded.message());
+    }
+    classifiers.push_back(std::move(classifier).value());
+  }
+  return AffordanceModel(std::move(model), std::move(classifiers));
 }
 
 Result<std::vector<LabelProbabilities>> AffordanceModel::Predict(
     const Eigen::MatrixXf& features) const {
   if (features.rows() == 0) return std::vector<LabelProbabilities>();
-  auto probabilities = classifier_.Predict(features);
+  auto probabilities = PredictMeanLogOdds(classifiers_, features);
   if (probabilities.ok()) ApplyLogOddsOffsets(file_.log_odds_offsets, &*probabilities);
   return probabilities;
 }

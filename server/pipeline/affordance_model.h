@@ -19,16 +19,16 @@ class AffordanceModel {
   /// The classifier is the given plugin, or the built-in one the model names when null.
   static Result<AffordanceModel> Create(ModelFile model, const std::vector<std::string>& feature_names,
                                         const affmap_plugin_descriptor* classifier = nullptr);
-  /// Probabilities of the six labels per row: the classifier's, shifted by the model file's
-  /// log_odds_offsets.
+  /// Probabilities of the six labels per row: the classifier's (the mean log-odds of the
+  /// members, when the file has them), shifted by the model file's log_odds_offsets.
   Result<std::vector<LabelProbabilities>> Predict(const Eigen::MatrixXf& features) const;
   const ModelFile& file() const { return file_; }
 
  private:
-  AffordanceModel(ModelFile file, Classifier classifier)
-      : file_(std::move(file)), classifier_(std::move(classifier)) {}
+  AffordanceModel(ModelFile file, std::vector<Classifier> classifiers)
+      : file_(std::move(file)), classifiers_(std::move(classifiers)) {}
   ModelFile file_;
-  Classifier classifier_;
+  std::vector<Classifier> classifiers_;  ///< one, or one per member
 };
 
 /// The model compiled into this build (models/default-model.json at build time).

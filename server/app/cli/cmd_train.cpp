@@ -6,11 +6,13 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <numeric>
 #include <set>
 
 #include "app/cli/pipeline_setup.h"
 #include "learning/classifier.h"
 #include "learning/cross_validation.h"
+#include "learning/ensemble.h"
 #include "learning/model_file.h"
 #include "learning/monotone_constraints.h"
 #include "learning/prior_shift.h"
@@ -24,9 +26,11 @@ std::string Usage() {
          "[--classifier " +
          BuiltinClassifierNames("|") +
          "] [--l2 LAMBDA] [--options JSON] [--prior training|scored] [--rows-csv FILE] "
-         "[--config FILE]\n"
+         "[--config FILE] [--model-per-also-train]\n"
          "  --also-train: scenes every fold trains on and none is scored on (generated scenes, "
          "say); the model trains on them too\n"
+         "  --model-per-also-train: one model per --also-train DIR (two or more), each on the "
+         "--scenes rows and that DIR's scenes; their log-odds are averaged\n"
          "  --l2: the weights' L2 penalty (logistic regression) or the leaf values' (boosted "
          "trees)\n"
          "  --options: the classifier's own training options, a JSON object (--l2 on top)\n"
@@ -77,6 +81,44 @@ Result<std::vector<std::filesystem::path>> SceneFoldersOf(const std::vector<std:
   return FindSceneFolders({roots.begin(), roots.end()});
 }
 
+/// The scene folders of each member's train-only rows: one member of every --also-train root
+/// when per_root (two or more roots needed), else one member of all of them (none without
+/// roots).
+Result<std::vector<std::vector<std::filesystem::path>>> MemberFolders(
+    const std::vector<std::string>& roots, bool per_root) {
+  if (per_root && roots.size() < 2) {
+    return Status(ErrorCode::kInvalidArgument,
+                  "--model-per-also-train needs two or more --also-train folders");
+  }
+  std::vector<std::vector<std::filesystem::path>> members;
+  if (roots.empty()) return members;
+  std::vector<std::vector<std::string>> roots_of_member;
+  if (!per_root) roots_of_member.push_back(roots);
+  for (size_t i = 0; per_root && i < roots.size(); ++i) roots_of_member.push_back({roots[i]});
+  for (const auto& member_roots : roots_of_member) {
+    auto folders = SceneFoldersOf(member_roots);
+    if (!folders.ok()) return folders.status();
+    members.push_back(std::move(*folders));
+  }
+  return members;
+}
+
+/// Appends the rows of one member's scene folders as train-only rows of its own group.
+Status AppendMemberRows(const std::vector<std::filesystem::path>& folders, int member,
+                        const FeatureExtractor& extractor, const PipelineConfig& config,
+                        LabelledRows* rows) {
+  auto extra = BuildLabelledRows(folders, extractor, config, std::cerr);
+  if (!extra.ok()) return extra.status();
+  const size_t first = rows->group.size();
+  if (Status added = AppendLabelledRows(*rows, std::move(*extra), /*train_only=*/true);
+      !added.ok()) {
+    return added;
+  }
+  for (size_t r = first; r < rows->group.size(); ++r)
+    rows->group[r] = TrainOnlyGroupOfMember(member);
+  return Status::Ok();
+}
+
 ModelFile DescribeModel(const LabelledRows& rows, const Classifier& classifier,
                         const PipelineConfig& config) {
   ModelFile model;
@@ -116,8 +158,9 @@ Status WriteRowsCsv(const std::string& path, const LabelledRows& rows,
 }  // namespace
 
 int RunTrain(const Args& args) {
-  auto parsed = ParsedArgs::Parse(args, {"scenes", "out", "folds", "also-train", "classifier", "l2",
-                                         "options", "prior", "rows-csv", "config"});
+  auto parsed =
+      ParsedArgs::Parse(args, {"scenes", "out", "folds", "also-train", "classifier", "l2",
+                               "options", "prior", "rows-csv", "config", "model-per-also-train"});
   if (!parsed.ok()) return UsageError("train", parsed.status().message(), Usage());
   const auto scenes = parsed->values("scenes");
   const auto out = parsed->value("out");
@@ -138,9 +181,14 @@ int RunTrain(const Args& args) {
 
   auto scored_folders = SceneFoldersOf(scenes);
   if (!scored_folders.ok()) return Failure("train", scored_folders.status());
-  auto train_folders = SceneFoldersOf(parsed->values("also-train"));
-  if (!train_folders.ok()) return Failure("train", train_folders.status());
-  if (Status disjoint = CheckDisjoint(*scored_folders, *train_folders); !disjoint.ok()) {
+  const bool model_per_also_train = parsed->has("model-per-also-train");
+  auto member_folders = MemberFolders(parsed->values("also-train"), model_per_also_train);
+  if (!member_folders.ok()) return UsageError("train", member_folders.status().message(), Usage());
+  std::vector<std::filesystem::path> train_folders;
+  for (const auto& folders : *member_folders) {
+    train_folders.insert(train_folders.end(), folders.begin(), folders.end());
+  }
+  if (Status disjoint = CheckDisjoint(*scored_folders, train_folders); !disjoint.ok()) {
     return UsageError("train", disjoint.message(), Usage());
   }
 
@@ -156,10 +204,9 @@ int RunTrain(const Args& args) {
   }
   auto rows = BuildLabelledRows(*scored_folders, *extractor, config, std::cerr);
   if (!rows.ok()) return Failure("train", rows.status());
-  if (!train_folders->empty()) {
-    auto extra = BuildLabelledRows(*train_folders, *extractor, config, std::cerr);
-    if (!extra.ok()) return Failure("train", extra.status());
-    if (Status added = AppendLabelledRows(*rows, std::move(*extra), /*train_only=*/true);
+  for (size_t member = 0; member < member_folders->size(); ++member) {
+    if (Status added = AppendMemberRows((*member_folders)[member], static_cast<int>(member),
+                                        *extractor, config, &*rows);
         !added.ok()) {
       return Failure("train", added);
     }
@@ -182,15 +229,20 @@ int RunTrain(const Args& args) {
     }
   }
   std::printf("%s\n", FormatSegmentationQuality(rows->segmentation).c_str());
-  auto classifier = Classifier::Create(descriptor);
-  if (!classifier.ok()) return Failure("train", classifier.status());
-  if (Status trained = classifier->Train(rows->features, rows->truth, *options); !trained.ok()) {
-    return Failure("train", trained);
+  std::vector<Eigen::Index> all_rows(rows->truth.size());
+  std::iota(all_rows.begin(), all_rows.end(), Eigen::Index{0});
+  auto members = TrainMembers(rows->features, rows->truth, rows->group, all_rows,
+                              MembersOfGroups(rows->group), descriptor, *options, *prior);
+  if (!members.ok()) return Failure("train", members.status());
+  ModelFile model = DescribeModel(*rows, members->classifiers.front(), config);
+  if (members->classifiers.size() >= 2) {
+    for (const Classifier& member : members->classifiers) {
+      model.members.push_back(member.parameters());
+    }
   }
-  ModelFile model = DescribeModel(*rows, *classifier, config);
   model.metrics = metrics;
-  model.log_odds_offsets = PriorOffsets(*prior, rows->truth, rows->group);
-  if (*prior == PriorSource::kScoredRows && train_folders->empty()) {
+  model.log_odds_offsets = members->offsets;
+  if (*prior == PriorSource::kScoredRows && train_folders.empty()) {
     std::fprintf(stderr, "--prior scored without --also-train: every row is scored, no shift\n");
   }
   if (Status saved = SaveModelFile(model, *out); !saved.ok()) return Failure("train", saved);

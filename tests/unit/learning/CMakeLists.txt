@@ -2,6 +2,7 @@ affmap_add_test(learning_test
   SOURCES
     classifier_test.cpp
     cross_validation_test.cpp
+    ensemble_test.cpp
     gbt_plugin_test.cpp
     logreg_plugin_test.cpp
     metrics_test.cpp

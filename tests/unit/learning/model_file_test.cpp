@@ -37,6 +37,7 @@ void ExpectSameModel(const ModelFile& a, const ModelFile& b) {
   EXPECT_EQ(a.training.created_at, b.training.created_at);
   EXPECT_EQ(a.metrics, b.metrics);
   EXPECT_EQ(a.parameters, b.parameters);
+  EXPECT_EQ(a.members, b.members);
   EXPECT_EQ(a.pipeline, b.pipeline);
   EXPECT_EQ(a.log_odds_offsets, b.log_odds_offsets);
 }
@@ -78,6 +79,44 @@ TEST(ModelFileTest, OffsetsAreZeroInOlderFilesAndMustBeSixFiniteNumbers) {
   }
 }
 
+TEST(ModelFileTest, MembersMakeAVersionTwoFileWhoseParametersAreTheFirstMember) {
+  ModelFile model = SampleModel();
+  model.members = {{{"model", "a"}}, {{"model", "b"}}};
+  model.parameters = model.members.front();
+  const nlohmann::json json = ModelFileToJson(model);
+  EXPECT_EQ(json["format_version"], 2);
+  EXPECT_EQ(json["members"].size(), 2u);
+  auto parsed = ModelFileFromJson(json);
+  ASSERT_TRUE(parsed.ok()) << parsed.status().ToString();
+  ExpectSameModel(model, *parsed);
+  // One member is one classifier: a version 1 file of its parameters.
+  model.members.pop_back();
+  EXPECT_EQ(ModelFileToJson(model)["format_version"], 1);
+  EXPECT_FALSE(ModelFileToJson(model).contains("members"));
+}
+
+TEST(ModelFileTest, RefusesMembersThatAreNotTwoOrMoreObjectsOfAVersionTwoFile) {
+  ModelFile model = SampleModel();
+  model.members = {{{"model", "a"}}, {{"model", "b"}}};
+  const nlohmann::json json = ModelFileToJson(model);
+  const std::string expected =
+      "model file: members must be an array of two or more objects in a format_version 2 file";
+  for (const nlohmann::json& bad :
+       {nlohmann::json::array({{{"model", "a"}}}), nlohmann::json::array({{{"model", "a"}}, 3}),
+        nlohmann::json(nlohmann::json::object())}) {
+    nlohmann::json other = json;
+    other["members"] = bad;
+    EXPECT_EQ(ModelFileFromJson(other).status().message(), expected) << bad.dump();
+  }
+  nlohmann::json without = json;
+  without.erase("members");
+  EXPECT_EQ(ModelFileFromJson(without).status().message(), expected);
+  nlohmann::json version_one = json;
+  version_one["format_version"] = 1;
+  EXPECT_EQ(ModelFileFromJson(version_one).status().message(),
+            "model file: members must be absent in a format_version 1 file");
+}
+
 TEST(ModelFileTest, FileRoundTripKeepsEverything) {
   const std::filesystem::path path =
       std::filesystem::temp_directory_path() / "affmap_model_file_test.json";
@@ -95,7 +134,7 @@ TEST(ModelFileTest, RefusesOtherFormatsVersionsAndLabels) {
   other["format"] = "something-else";
   EXPECT_EQ(ModelFileFromJson(other).status().code(), ErrorCode::kUnsupported);
   other = json;
-  other["format_version"] = 2;
+  other["format_version"] = 3;
   EXPECT_EQ(ModelFileFromJson(other).status().code(), ErrorCode::kUnsupported);
   other = json;
   std::swap(other["labels"][0], other["labels"][1]);

@@ -1,0 +1,51 @@
+// Models trained side by side whose log-odds are averaged: one member per set of train-only rows
+// (generated scenes, say), each trained on every scored row and its own set. A model then
+// depends less on which generated scenes happened to train it.
+#pragma once
+
+#include <Eigen/Core>
+#include <nlohmann/json.hpp>
+#include <vector>
+
+#include "core/labels.h"
+#include "core/status.h"
+#include "learning/classifier.h"
+#include "learning/prior_shift.h"
+#include "sdk/affmap_plugin.h"
+
+namespace affmap {
+
+/// The group id of the train-only rows of member `member` (0, 1, ...): -1 - member. Every
+/// negative group is train-only, so a single member's rows (-1) are those of any train-only row.
+constexpr int TrainOnlyGroupOfMember(int member) { return -1 - member; }
+
+/// Whether member `member` of num_members trains on a row of this group: every scored row
+/// (group >= 0); with one member every train-only row, else only those of its own group.
+bool MemberTrainsOn(int group, int member, int num_members);
+
+/// Trained members and the offsets their mean log-odds are shifted by.
+struct TrainedMembers {
+  std::vector<Classifier> classifiers;
+  LogOddsOffsets offsets{};  ///< the mean of each member's PriorOffsets over its own rows
+};
+
+/// Trains num_members (>= 1) fresh classifiers of descriptor with options, each on the rows of
+/// candidate_rows (indices into features, targets and group_of_row) that MemberTrainsOn allows.
+/// An error names the member when its rows are empty or its training fails.
+Result<TrainedMembers> TrainMembers(const Eigen::MatrixXf& features,
+                                    const std::vector<LabelTruth>& targets,
+                                    const std::vector<int>& group_of_row,
+                                    const std::vector<Eigen::Index>& candidate_rows,
+                                    int num_members, const affmap_plugin_descriptor* descriptor,
+                                    const nlohmann::json& options, PriorSource prior);
+
+/// Probabilities from the mean of the classifiers' log-odds (each probability clamped to
+/// [1e-7, 1 - 1e-7] first); one classifier's output unchanged. No offsets are applied.
+Result<std::vector<LabelProbabilities>> PredictMeanLogOdds(
+    const std::vector<Classifier>& classifiers, const Eigen::MatrixXf& features);
+
+/// The number of members the groups of rows ask for: 1 + the largest -1 - group over the
+/// train-only rows, at least 1.
+int MembersOfGroups(const std::vector<int>& group_of_row);
+
+}  // namespace affmap

@@ -1,0 +1,159 @@
+// Members trained side by side: which rows each trains on, their mean log-odds, and
+// cross-validation with one member per set of train-only rows.
+#include "learning/ensemble.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numeric>
+
+#include "learning/cross_validation.h"
+#include "synthetic_data.h"
+
+namespace affmap {
+namespace {
+
+double LogOdds(double p) { return std::log(p / (1.0 - p)); }
+
+/// 40 scored rows in 4 scenes (groups 0-3), 120 train-only rows of member 0 (group -1) with the
+/// true labels and 120 of member 1 (group -2) with every label flipped.
+struct TwoMembersData {
+  testing::Dataset data = testing::MakeSeparableDataset(280, 17);
+  std::vector<int> groups;
+  TwoMembersData() {
+    for (int row = 0; row < 280; ++row) {
+      groups.push_back(row < 40 ? row / 10 : TrainOnlyGroupOfMember(row < 160 ? 0 : 1));
+    }
+    for (int row = 160; row < 280; ++row) {
+      for (bool& label : data.targets[row]) label = !label;
+    }
+  }
+  /// The rows of one member alone (the scored rows and its own, as group -1).
+  void KeepMember(int member) {
+    std::vector<Eigen::Index> rows;
+    for (int row = 0; row < 280; ++row) {
+      if (MemberTrainsOn(groups[row], member, 2)) rows.push_back(row);
+    }
+    Eigen::MatrixXf features = data.features(rows, Eigen::all);
+    std::vector<LabelTruth> targets;
+    std::vector<int> kept_groups;
+    for (Eigen::Index row : rows) {
+      targets.push_back(data.targets[row]);
+      kept_groups.push_back(groups[row] < 0 ? TrainOnlyGroupOfMember(0) : groups[row]);
+    }
+    data.features = features;
+    data.targets = targets;
+    groups = kept_groups;
+  }
+};
+
+std::vector<Eigen::Index> AllRows(size_t count) {
+  std::vector<Eigen::Index> rows(count);
+  std::iota(rows.begin(), rows.end(), Eigen::Index{0});
+  return rows;
+}
+
+TEST(EnsembleTest, EachMemberTrainsOnTheScoredRowsAndItsOwn) {
+  EXPECT_TRUE(MemberTrainsOn(3, 1, 2));
+  EXPECT_TRUE(MemberTrainsOn(-2, 1, 2));
+  EXPECT_FALSE(MemberTrainsOn(-1, 1, 2));
+  EXPECT_TRUE(MemberTrainsOn(-2, 0, 1)) << "one member trains on every train-only row";
+  EXPECT_EQ(MembersOfGroups({0, 1, 2}), 1);
+  EXPECT_EQ(MembersOfGroups({0, -1, -3}), 3);
+}
+
+TEST(EnsembleTest, MembersLearnFromTheirOwnRowsAndShareTheirMeanOffsets) {
+  const TwoMembersData two;
+  auto members = TrainMembers(two.data.features, two.data.targets, two.groups, AllRows(280), 2,
+                              DefaultClassifierDescriptor(), nlohmann::json::object(),
+                              PriorSource::kScoredRows);
+  ASSERT_TRUE(members.ok()) << members.status().ToString();
+  ASSERT_EQ(members->classifiers.size(), 2u);
+  const testing::Dataset fresh = testing::MakeSeparableDataset(200, 99);
+  auto right = members->classifiers[0].Predict(fresh.features);
+  auto flipped = members->classifiers[1].Predict(fresh.features);
+  ASSERT_TRUE(right.ok() && flipped.ok());
+  for (int label = 0; label < kNumLabels; ++label) {
+    EXPECT_GT(testing::Accuracy(fresh.targets, *right, label), 0.9) << label;
+    EXPECT_LT(testing::Accuracy(fresh.targets, *flipped, label), 0.5) << label;
+  }
+  LogOddsOffsets expected{};
+  for (int member = 0; member < 2; ++member) {
+    TwoMembersData alone;
+    alone.KeepMember(member);
+    const LogOddsOffsets offsets = ScoredPriorOffsets(alone.data.targets, alone.groups);
+    for (int label = 0; label < kNumLabels; ++label) expected[label] += offsets[label] / 2;
+  }
+  for (int label = 0; label < kNumLabels; ++label) {
+    EXPECT_NEAR(members->offsets[label], expected[label], 1e-12) << label;
+    EXPECT_NE(members->offsets[label], 0.0) << label;
+  }
+}
+
+TEST(EnsembleTest, PredictionIsTheMeanOfTheMembersLogOdds) {
+  const TwoMembersData two;
+  auto members = TrainMembers(two.data.features, two.data.targets, two.groups, AllRows(280), 2,
+                              DefaultClassifierDescriptor(), nlohmann::json::object(),
+                              PriorSource::kTrainingRows);
+  ASSERT_TRUE(members.ok()) << members.status().ToString();
+  EXPECT_EQ(members->offsets, LogOddsOffsets{});
+  const Eigen::MatrixXf rows = two.data.features.topRows(20);
+  auto first = members->classifiers[0].Predict(rows);
+  auto second = members->classifiers[1].Predict(rows);
+  auto mean = PredictMeanLogOdds(members->classifiers, rows);
+  ASSERT_TRUE(first.ok() && second.ok() && mean.ok());
+  for (size_t row = 0; row < 20; ++row) {
+    for (int label = 0; label < kNumLabels; ++label) {
+      const double log_odds = (LogOdds((*first)[row][label]) + LogOdds((*second)[row][label])) / 2;
+      EXPECT_NEAR((*mean)[row][label], 1.0 / (1.0 + std::exp(-log_odds)), 1e-6);
+    }
+  }
+  std::vector<Classifier> one;
+  one.push_back(std::move(members->classifiers[0]));
+  auto alone = PredictMeanLogOdds(one, rows);
+  ASSERT_TRUE(alone.ok());
+  EXPECT_EQ(*alone, *first) << "one classifier's output is passed through unchanged";
+  EXPECT_FALSE(PredictMeanLogOdds({}, rows).ok());
+}
+
+TEST(EnsembleTest, AMemberWithoutRowsIsNamed) {
+  const testing::Dataset data = testing::MakeSeparableDataset(20, 5);
+  const std::vector<int> train_only(20, TrainOnlyGroupOfMember(0));
+  auto members = TrainMembers(data.features, data.targets, train_only, AllRows(20), 2,
+                              DefaultClassifierDescriptor(), nlohmann::json::object(),
+                              PriorSource::kTrainingRows);
+  EXPECT_EQ(members.status().message(), "member 1 has no training rows");
+}
+
+TEST(EnsembleTest, CrossValidationWithMembersIsTheMeanOfEachMembersOwnRun) {
+  const TwoMembersData two;
+  auto together = CrossValidate(two.data.features, two.data.targets, two.groups, 4,
+                                DefaultClassifierDescriptor(), nlohmann::json::object(),
+                                PriorSource::kTrainingRows);
+  ASSERT_TRUE(together.ok()) << together.status().ToString();
+  std::vector<CrossValidationResult> alone;
+  for (int member = 0; member < 2; ++member) {
+    TwoMembersData one;
+    one.KeepMember(member);
+    auto result = CrossValidate(one.data.features, one.data.targets, one.groups, 4,
+                                DefaultClassifierDescriptor(), nlohmann::json::object(),
+                                PriorSource::kTrainingRows);
+    ASSERT_TRUE(result.ok()) << result.status().ToString();
+    alone.push_back(*result);
+  }
+  // The scored rows come first in both layouts, so row r < 40 is the same row in each. Without
+  // offsets (checked above) a saturated member's float output loses nothing to them.
+  for (size_t row = 0; row < 40; ++row) {
+    for (int label = 0; label < kNumLabels; ++label) {
+      const double log_odds =
+          (LogOdds(alone[0].out_of_fold[row][label]) + LogOdds(alone[1].out_of_fold[row][label])) /
+          2;
+      EXPECT_NEAR(together->out_of_fold[row][label], 1.0 / (1.0 + std::exp(-log_odds)), 1e-5)
+          << "row " << row << ", label " << label;
+    }
+  }
+  EXPECT_EQ(together->table.segments, 40u);
+}
+
+}  // namespace
+}  // namespace affmap
