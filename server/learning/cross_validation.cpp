@@ -1,6 +1,5 @@
 #include "learning/cross_validation.h"
 
-#include "learning/classifier.h"
 #include "learning/ensemble.h"
 
 namespace affmap {
@@ -77,16 +76,17 @@ Result<CrossValidationResult> CrossValidate(const Eigen::MatrixXf& features,
                                             const std::vector<LabelTruth>& targets,
                                             const std::vector<int>& group_of_row, int num_folds,
                                             const affmap_plugin_descriptor* classifier,
-                                            const nlohmann::json& options, PriorSource prior) {
+                                            const nlohmann::json& options, PriorSource prior,
+                                            int num_members) {
   if (Status status = CheckSizes(features, targets, group_of_row); !status.ok()) return status;
   Result<std::vector<int>> folds = AssignFoldsByGroup(group_of_row, num_folds);
   if (!folds.ok()) return folds.status();
   CrossValidationResult result;
   result.fold_of_row = std::move(*folds);
   result.out_of_fold.assign(targets.size(), LabelProbabilities{});
+  const FoldSetup setup{classifier, options, prior, num_members};
   for (int fold = 0; fold < num_folds; ++fold) {
-    Status status = RunFold(features, targets, group_of_row, result.fold_of_row, fold,
-                            FoldSetup{classifier, options, prior, MembersOfGroups(group_of_row)},
+    Status status = RunFold(features, targets, group_of_row, result.fold_of_row, fold, setup,
                             &result.out_of_fold);
     if (!status.ok()) return status;
   }

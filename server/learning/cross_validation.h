@@ -32,17 +32,17 @@ struct CrossValidationResult {
   Table2 table;  ///< Table II over the out-of-fold output of every row but the train-only ones
 };
 
-/// Trains one fresh classifier instance per fold (descriptor, options as its training options)
+/// Trains fresh classifier instances per fold (descriptor, options as their training options)
 /// on the other folds and the train-only rows, and predicts the held-out fold. features is rows x
 /// cols; targets and group_of_row (e.g. scene index, negative for train-only rows) have one entry
 /// per row. With PriorSource::kScoredRows each fold's output is shifted to the label frequencies
 /// of that fold's scored training rows (ScoredPriorOffsets), as the final model's would be.
-/// Train-only rows of groups -1, -2, ... -K (TrainOnlyGroupOfMember) make each fold train K
-/// members, one per group, and predict their mean log-odds (TrainMembers, PredictMeanLogOdds).
+/// With num_members K >= 2 each fold trains K members, one per train-only group -1 ... -K
+/// (TrainOnlyGroupOfMember), and predicts their mean log-odds (TrainMembers, PredictMeanLogOdds).
 Result<CrossValidationResult> CrossValidate(
     const Eigen::MatrixXf& features, const std::vector<LabelTruth>& targets,
     const std::vector<int>& group_of_row, int num_folds, const affmap_plugin_descriptor* classifier,
     const nlohmann::json& options = nlohmann::json::object(),
-    PriorSource prior = PriorSource::kTrainingRows);
+    PriorSource prior = PriorSource::kTrainingRows, int num_members = 1);
 
 }  // namespace affmap

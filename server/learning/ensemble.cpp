@@ -1,17 +1,9 @@
 #include "learning/ensemble.h"
 
-#include <algorithm>
-#include <cmath>
+#include <string>
 
 namespace affmap {
 namespace {
-
-constexpr double kProbabilityClamp = 1e-7;
-
-double LogOdds(double p) {
-  const double clamped = std::clamp(p, kProbabilityClamp, 1.0 - kProbabilityClamp);
-  return std::log(clamped / (1.0 - clamped));
-}
 
 /// The entries of values at rows, in their order.
 template <typename T>
@@ -20,6 +12,21 @@ std::vector<T> Select(const std::vector<T>& values, const std::vector<Eigen::Ind
   selected.reserve(rows.size());
   for (Eigen::Index row : rows) selected.push_back(values[static_cast<size_t>(row)]);
   return selected;
+}
+
+/// The rows of candidate_rows member trains on, and whether any of them is its own train-only row.
+std::vector<Eigen::Index> MemberRows(const std::vector<int>& group_of_row,
+                                     const std::vector<Eigen::Index>& candidate_rows, int member,
+                                     int num_members, bool* has_own_rows) {
+  std::vector<Eigen::Index> rows;
+  *has_own_rows = false;
+  for (Eigen::Index row : candidate_rows) {
+    const int group = group_of_row[static_cast<size_t>(row)];
+    if (!MemberTrainsOn(group, member, num_members)) continue;
+    rows.push_back(row);
+    *has_own_rows = *has_own_rows || group < 0;
+  }
+  return rows;
 }
 
 }  // namespace
@@ -37,22 +44,18 @@ Result<TrainedMembers> TrainMembers(const Eigen::MatrixXf& features,
                                     const nlohmann::json& options, PriorSource prior) {
   TrainedMembers trained;
   for (int member = 0; member < num_members; ++member) {
-    std::vector<Eigen::Index> rows;
-    for (Eigen::Index row : candidate_rows) {
-      if (MemberTrainsOn(group_of_row[static_cast<size_t>(row)], member, num_members)) {
-        rows.push_back(row);
-      }
+    const std::string name = num_members > 1 ? "member " + std::to_string(member) + ": " : "";
+    bool has_own_rows = false;
+    const std::vector<Eigen::Index> rows =
+        MemberRows(group_of_row, candidate_rows, member, num_members, &has_own_rows);
+    if (num_members > 1 && !has_own_rows) {
+      return Status(ErrorCode::kInvalidValue, name + "no train-only rows of its own");
     }
-    const std::string name = "member " + std::to_string(member);
-    if (rows.empty()) return Status(ErrorCode::kInvalidValue, name + " has no training rows");
     Result<Classifier> classifier = Classifier::Create(descriptor);
     if (!classifier.ok()) return classifier.status();
     const std::vector<LabelTruth> member_targets = Select(targets, rows);
     Status status = classifier->Train(features(rows, Eigen::all), member_targets, options);
-    if (!status.ok()) {
-      if (num_members == 1) return status;
-      return Status(status.code(), name + ": " + status.message());
-    }
+    if (!status.ok()) return Status(status.code(), name + status.message());
     const LogOddsOffsets offsets = PriorOffsets(prior, member_targets, Select(group_of_row, rows));
     for (int label = 0; label < kNumLabels; ++label) {
       trained.offsets[label] += offsets[label] / num_members;
@@ -72,7 +75,7 @@ Result<std::vector<LabelProbabilities>> PredictMeanLogOdds(
     if (!predicted.ok()) return predicted.status();
     for (size_t row = 0; row < sums.size(); ++row) {
       for (int label = 0; label < kNumLabels; ++label) {
-        sums[row][label] += LogOdds((*predicted)[row][label]);
+        sums[row][label] += ClampedLogOdds((*predicted)[row][label]);
       }
     }
   }
@@ -80,18 +83,10 @@ Result<std::vector<LabelProbabilities>> PredictMeanLogOdds(
   const double count = static_cast<double>(classifiers.size());
   for (size_t row = 0; row < sums.size(); ++row) {
     for (int label = 0; label < kNumLabels; ++label) {
-      mean[row][label] = static_cast<float>(1.0 / (1.0 + std::exp(-sums[row][label] / count)));
+      mean[row][label] = static_cast<float>(Sigmoid(sums[row][label] / count));
     }
   }
   return mean;
-}
-
-int MembersOfGroups(const std::vector<int>& group_of_row) {
-  int members = 1;
-  for (int group : group_of_row) {
-    if (group < 0) members = std::max(members, -group);
-  }
-  return members;
 }
 
 }  // namespace affmap

@@ -16,7 +16,7 @@
 namespace affmap {
 
 /// The group id of the train-only rows of member `member` (0, 1, ...): -1 - member. Every
-/// negative group is train-only, so a single member's rows (-1) are those of any train-only row.
+/// negative group is train-only; member 0's, -1, is the one group of a single model's.
 constexpr int TrainOnlyGroupOfMember(int member) { return -1 - member; }
 
 /// Whether member `member` of num_members trains on a row of this group: every scored row
@@ -25,13 +25,14 @@ bool MemberTrainsOn(int group, int member, int num_members);
 
 /// Trained members and the offsets their mean log-odds are shifted by.
 struct TrainedMembers {
-  std::vector<Classifier> classifiers;
-  LogOddsOffsets offsets{};  ///< the mean of each member's PriorOffsets over its own rows
+  std::vector<Classifier> classifiers;  ///< one per member, in member order
+  LogOddsOffsets offsets{};             ///< the mean of each member's PriorOffsets over its rows
 };
 
 /// Trains num_members (>= 1) fresh classifiers of descriptor with options, each on the rows of
 /// candidate_rows (indices into features, targets and group_of_row) that MemberTrainsOn allows.
-/// An error names the member when its rows are empty or its training fails.
+/// With two or more members, one without train-only rows of its own is an error naming it, and
+/// so is a member's failed training.
 Result<TrainedMembers> TrainMembers(const Eigen::MatrixXf& features,
                                     const std::vector<LabelTruth>& targets,
                                     const std::vector<int>& group_of_row,
@@ -39,13 +40,9 @@ Result<TrainedMembers> TrainMembers(const Eigen::MatrixXf& features,
                                     int num_members, const affmap_plugin_descriptor* descriptor,
                                     const nlohmann::json& options, PriorSource prior);
 
-/// Probabilities from the mean of the classifiers' log-odds (each probability clamped to
-/// [1e-7, 1 - 1e-7] first); one classifier's output unchanged. No offsets are applied.
+/// Probabilities from the mean of the classifiers' log-odds (ClampedLogOdds of each); one
+/// classifier's output unchanged. No offsets are applied.
 Result<std::vector<LabelProbabilities>> PredictMeanLogOdds(
     const std::vector<Classifier>& classifiers, const Eigen::MatrixXf& features);
-
-/// The number of members the groups of rows ask for: 1 + the largest -1 - group over the
-/// train-only rows, at least 1.
-int MembersOfGroups(const std::vector<int>& group_of_row);
 
 }  // namespace affmap

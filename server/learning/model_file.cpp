@@ -166,8 +166,10 @@ Status ReadMembers(const json& j, ModelFile* model) {
     return MissingOrMistyped("members",
                              "an array of two or more objects in a format_version 2 file");
   }
+  if (j.at("members").front() != model->parameters) {
+    return MissingOrMistyped("parameters", "the first of members in a format_version 2 file");
+  }
   model->members = j.at("members").get<std::vector<json>>();
-  model->parameters = model->members.front();
   return Status::Ok();
 }
 

@@ -29,7 +29,8 @@ struct ModelTrainingInfo {
   std::string created_at;           ///< ISO 8601 UTC, e.g. "2024-05-01T12:00:00Z"
 };
 
-/// One model file: {"format": "affmap-model", "format_version": 1, "classifier", ...}.
+/// One model file: {"format": "affmap-model", "format_version": 1 (2 with members),
+/// "classifier", ...}.
 struct ModelFile {
   std::string classifier_name;     ///< the plugin that reads parameters, e.g. "classifier_logreg"
   std::string classifier_version;  ///< that plugin's version at training time

@@ -65,14 +65,19 @@ LogOddsOffsets PriorOffsets(PriorSource source, const std::vector<LabelTruth>& t
   return ScoredPriorOffsets(targets, group_of_row);
 }
 
+double ClampedLogOdds(double p) {
+  const double clamped = std::clamp(p, 1e-7, 1 - 1e-7);
+  return std::log(clamped / (1 - clamped));
+}
+
+double Sigmoid(double log_odds) { return 1 / (1 + std::exp(-log_odds)); }
+
 void ApplyLogOddsOffsets(const LogOddsOffsets& offsets,
                          std::vector<LabelProbabilities>* probabilities) {
   for (int label = 0; label < kNumLabels; ++label) {
     if (offsets[label] == 0) continue;
     for (LabelProbabilities& row : *probabilities) {
-      const double p = std::clamp(static_cast<double>(row[label]), 1e-7, 1 - 1e-7);
-      const double log_odds = std::log(p / (1 - p)) + offsets[label];
-      row[label] = static_cast<float>(1 / (1 + std::exp(-log_odds)));
+      row[label] = static_cast<float>(Sigmoid(ClampedLogOdds(row[label]) + offsets[label]));
     }
   }
 }

@@ -45,6 +45,11 @@ LogOddsOffsets ScoredPriorOffsets(const std::vector<LabelTruth>& targets,
 LogOddsOffsets PriorOffsets(PriorSource source, const std::vector<LabelTruth>& targets,
                             const std::vector<int>& group_of_row);
 
+/// The log-odds of p clamped to [1e-7, 1 - 1e-7], so that 0 and 1 give finite values.
+double ClampedLogOdds(double p);
+/// The probability of log-odds: 1 / (1 + exp(-log_odds)).
+double Sigmoid(double log_odds);
+
 /// Adds each non-zero offset to its label's log-odds in every row (in place). Those labels'
 /// probabilities are first clamped to [1e-7, 1 - 1e-7], so that 0 and 1 move too; a label with
 /// a zero offset is left exactly as it is.

@@ -9,6 +9,30 @@ namespace affmap {
 /// Defined in the generated embedded_model.cpp (empty when the build had no default model).
 extern const std::string_view kEmbeddedDefaultModelJson;
 
+namespace {
+
+/// One classifier of descriptor per member of the model (two or more), else one of its
+/// parameters; a member that does not load is named.
+Result<std::vector<Classifier>> LoadClassifiers(const ModelFile& model,
+                                                const affmap_plugin_descriptor* descriptor) {
+  const bool ensemble = model.members.size() >= 2;
+  const size_t count = ensemble ? model.members.size() : 1;
+  std::vector<Classifier> classifiers;
+  for (size_t member = 0; member < count; ++member) {
+    auto classifier = Classifier::Create(descriptor);
+    if (!classifier.ok()) return classifier.status();
+    Status loaded = classifier->Load(ensemble ? model.members[member] : model.parameters);
+    if (!loaded.ok() && !ensemble) return loaded;
+    if (!loaded.ok()) {
+      return Status(loaded.code(), "member " + std::to_string(member) + ": " + loaded.message());
+    }
+    classifiers.push_back(std::move(classifier).value());
+  }
+  return classifiers;
+}
+
+}  // namespace
+
 Result<AffordanceModel> AffordanceModel::Create(ModelFile model,
                                                 const std::vector<std::string>& feature_names,
                                                 const affmap_plugin_descriptor* classifier_plugin) {
@@ -21,19 +45,9 @@ Result<AffordanceModel> AffordanceModel::Create(ModelFile model,
                   "model needs classifier " + model.classifier_name + ", this build has " +
                       (descriptor == nullptr ? "no such plugin" : descriptor->name));
   }
-  std::vector<Classifier> classifiers;
-  const std::vector<nlohmann::json> single{model.parameters};
-  const std::vector<nlohmann::json>& parameters = model.members.empty() ? single : model.members;
-  for (size_t member = 0; member < parameters.size(); ++member) {
-    auto classifier = Classifier::Create(descriptor);
-    if (!classifier.ok()) return classifier.status();
-    if (Status loaded = classifier->Load(parameters[member]); !loaded.ok()) {
-      if (model.members.empty()) return loaded;
-      return Status(loaded.code(), "member " + std::to_string(member) + ": " + loaded.message());
-    }
-    classifiers.push_back(std::move(classifier).value());
-  }
-  return AffordanceModel(std::move(model), std::move(classifiers));
+  auto classifiers = LoadClassifiers(model, descriptor);
+  if (!classifiers.ok()) return classifiers.status();
+  return AffordanceModel(std::move(model), std::move(classifiers).value());
 }
 
 Result<std::vector<LabelProbabilities>> AffordanceModel::Predict(

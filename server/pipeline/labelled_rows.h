@@ -30,7 +30,7 @@ struct RowOrigin {
 struct LabelledRows {
   Eigen::MatrixXf features;       ///< rows x feature columns
   std::vector<LabelTruth> truth;  ///< one per row
-  std::vector<int> group;         ///< scene index per row (cross-validation groups), -1: train only
+  std::vector<int> group;  ///< scene index per row (cross-validation groups), negative: train only
   std::vector<RowOrigin> origin;  ///< one per row
   std::vector<std::string> scene_names;
   std::vector<std::string> feature_names;

@@ -1,5 +1,6 @@
 // `affmap train --scenes DIR... --out MODEL [--folds K] [--also-train DIR...] [--classifier NAME]
-// [--l2 L] [--options JSON]`: Table II from k-fold cross-validation grouped by scene, then a model
+// [--l2 L] [--options JSON] [--prior P] [--rows-csv FILE] [--config FILE]
+// [--model-per-also-train]`: Table II from k-fold cross-validation grouped by scene, then a model
 // trained on every scene, and how closely the scored segments follow the objects.
 #include <charconv>
 #include <cstdio>
@@ -81,20 +82,20 @@ Result<std::vector<std::filesystem::path>> SceneFoldersOf(const std::vector<std:
   return FindSceneFolders({roots.begin(), roots.end()});
 }
 
-/// The scene folders of each member's train-only rows: one member of every --also-train root
-/// when per_root (two or more roots needed), else one member of all of them (none without
-/// roots).
+static_assert(kTrainOnlyGroup == TrainOnlyGroupOfMember(0), "one model's rows are member 0's");
+
+/// The scene folders of each member's train-only rows: one member per --also-train root when
+/// per_root, else one member of all of them (none without roots).
 Result<std::vector<std::vector<std::filesystem::path>>> MemberFolders(
     const std::vector<std::string>& roots, bool per_root) {
-  if (per_root && roots.size() < 2) {
-    return Status(ErrorCode::kInvalidArgument,
-                  "--model-per-also-train needs two or more --also-train folders");
-  }
   std::vector<std::vector<std::filesystem::path>> members;
   if (roots.empty()) return members;
   std::vector<std::vector<std::string>> roots_of_member;
-  if (!per_root) roots_of_member.push_back(roots);
-  for (size_t i = 0; per_root && i < roots.size(); ++i) roots_of_member.push_back({roots[i]});
+  if (per_root) {
+    for (const std::string& root : roots) roots_of_member.push_back({root});
+  } else {
+    roots_of_member.push_back(roots);
+  }
   for (const auto& member_roots : roots_of_member) {
     auto folders = SceneFoldersOf(member_roots);
     if (!folders.ok()) return folders.status();
@@ -103,19 +104,24 @@ Result<std::vector<std::vector<std::filesystem::path>>> MemberFolders(
   return members;
 }
 
-/// Appends the rows of one member's scene folders as train-only rows of its own group.
+/// Appends the rows of one member's scene folders (named by root in errors) as train-only rows
+/// of its own group; a member of several with no rows is an error.
 Status AppendMemberRows(const std::vector<std::filesystem::path>& folders, int member,
-                        const FeatureExtractor& extractor, const PipelineConfig& config,
-                        LabelledRows* rows) {
+                        int num_members, const std::string& root, const FeatureExtractor& extractor,
+                        const PipelineConfig& config, LabelledRows* rows) {
   auto extra = BuildLabelledRows(folders, extractor, config, std::cerr);
   if (!extra.ok()) return extra.status();
+  if (num_members > 1 && extra->truth.empty()) {
+    return Status(ErrorCode::kInvalidValue, "--also-train " + root + ": no labelled segments");
+  }
   const size_t first = rows->group.size();
   if (Status added = AppendLabelledRows(*rows, std::move(*extra), /*train_only=*/true);
       !added.ok()) {
     return added;
   }
-  for (size_t r = first; r < rows->group.size(); ++r)
+  for (size_t r = first; r < rows->group.size(); ++r) {
     rows->group[r] = TrainOnlyGroupOfMember(member);
+  }
   return Status::Ok();
 }
 
@@ -181,9 +187,18 @@ int RunTrain(const Args& args) {
 
   auto scored_folders = SceneFoldersOf(scenes);
   if (!scored_folders.ok()) return Failure("train", scored_folders.status());
+  const std::vector<std::string> train_roots = parsed->values("also-train");
   const bool model_per_also_train = parsed->has("model-per-also-train");
-  auto member_folders = MemberFolders(parsed->values("also-train"), model_per_also_train);
-  if (!member_folders.ok()) return UsageError("train", member_folders.status().message(), Usage());
+  if (model_per_also_train && !parsed->values("model-per-also-train").empty()) {
+    return UsageError("train", "--model-per-also-train takes no value", Usage());
+  }
+  if (model_per_also_train && train_roots.size() < 2) {
+    return UsageError("train", "--model-per-also-train needs two or more --also-train folders",
+                      Usage());
+  }
+  const int num_members = model_per_also_train ? static_cast<int>(train_roots.size()) : 1;
+  auto member_folders = MemberFolders(train_roots, model_per_also_train);
+  if (!member_folders.ok()) return Failure("train", member_folders.status());
   std::vector<std::filesystem::path> train_folders;
   for (const auto& folders : *member_folders) {
     train_folders.insert(train_folders.end(), folders.begin(), folders.end());
@@ -205,8 +220,9 @@ int RunTrain(const Args& args) {
   auto rows = BuildLabelledRows(*scored_folders, *extractor, config, std::cerr);
   if (!rows.ok()) return Failure("train", rows.status());
   for (size_t member = 0; member < member_folders->size(); ++member) {
+    const std::string& root = model_per_also_train ? train_roots[member] : train_roots.front();
     if (Status added = AppendMemberRows((*member_folders)[member], static_cast<int>(member),
-                                        *extractor, config, &*rows);
+                                        num_members, root, *extractor, config, &*rows);
         !added.ok()) {
       return Failure("train", added);
     }
@@ -217,7 +233,7 @@ int RunTrain(const Args& args) {
   nlohmann::json metrics = nlohmann::json::object();
   if (*folds >= 2) {
     auto cv = CrossValidate(rows->features, rows->truth, rows->group, static_cast<int>(*folds),
-                            descriptor, *options, *prior);
+                            descriptor, *options, *prior, num_members);
     if (!cv.ok()) return Failure("train", cv.status());
     std::printf("Table II: %lld-fold cross-validation by scene, %zu segments\n%s\n", *folds,
                 cv->table.segments, FormatTable2(cv->table).c_str());
@@ -231,8 +247,8 @@ int RunTrain(const Args& args) {
   std::printf("%s\n", FormatSegmentationQuality(rows->segmentation).c_str());
   std::vector<Eigen::Index> all_rows(rows->truth.size());
   std::iota(all_rows.begin(), all_rows.end(), Eigen::Index{0});
-  auto members = TrainMembers(rows->features, rows->truth, rows->group, all_rows,
-                              MembersOfGroups(rows->group), descriptor, *options, *prior);
+  auto members = TrainMembers(rows->features, rows->truth, rows->group, all_rows, num_members,
+                              descriptor, *options, *prior);
   if (!members.ok()) return Failure("train", members.status());
   ModelFile model = DescribeModel(*rows, members->classifiers.front(), config);
   if (members->classifiers.size() >= 2) {

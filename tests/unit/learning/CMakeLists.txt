@@ -9,4 +9,4 @@ affmap_add_test(learning_test
     model_file_test.cpp
     monotone_constraints_test.cpp
     prior_shift_test.cpp
-  LIBS affmap_learning classifier_logreg classifier_gbt)
+  LIBS affmap_learning affmap_pipeline classifier_logreg classifier_gbt)

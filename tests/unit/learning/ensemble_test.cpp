@@ -8,12 +8,14 @@
 #include <numeric>
 
 #include "learning/cross_validation.h"
+#include "pipeline/affordance_model.h"
 #include "synthetic_data.h"
 
 namespace affmap {
 namespace {
 
-double LogOdds(double p) { return std::log(p / (1.0 - p)); }
+/// The log-odds the code averages (clamped as it clamps).
+double LogOdds(double p) { return ClampedLogOdds(p); }
 
 /// 40 scored rows in 4 scenes (groups 0-3), 120 train-only rows of member 0 (group -1) with the
 /// true labels and 120 of member 1 (group -2) with every label flipped.
@@ -53,20 +55,22 @@ std::vector<Eigen::Index> AllRows(size_t count) {
   return rows;
 }
 
+/// The two members of two, trained with that prior.
+Result<TrainedMembers> TrainBoth(const TwoMembersData& two, PriorSource prior) {
+  return TrainMembers(two.data.features, two.data.targets, two.groups, AllRows(280), 2,
+                      DefaultClassifierDescriptor(), nlohmann::json::object(), prior);
+}
+
 TEST(EnsembleTest, EachMemberTrainsOnTheScoredRowsAndItsOwn) {
   EXPECT_TRUE(MemberTrainsOn(3, 1, 2));
   EXPECT_TRUE(MemberTrainsOn(-2, 1, 2));
   EXPECT_FALSE(MemberTrainsOn(-1, 1, 2));
   EXPECT_TRUE(MemberTrainsOn(-2, 0, 1)) << "one member trains on every train-only row";
-  EXPECT_EQ(MembersOfGroups({0, 1, 2}), 1);
-  EXPECT_EQ(MembersOfGroups({0, -1, -3}), 3);
 }
 
 TEST(EnsembleTest, MembersLearnFromTheirOwnRowsAndShareTheirMeanOffsets) {
   const TwoMembersData two;
-  auto members = TrainMembers(two.data.features, two.data.targets, two.groups, AllRows(280), 2,
-                              DefaultClassifierDescriptor(), nlohmann::json::object(),
-                              PriorSource::kScoredRows);
+  auto members = TrainBoth(two, PriorSource::kScoredRows);
   ASSERT_TRUE(members.ok()) << members.status().ToString();
   ASSERT_EQ(members->classifiers.size(), 2u);
   const testing::Dataset fresh = testing::MakeSeparableDataset(200, 99);
@@ -92,9 +96,7 @@ TEST(EnsembleTest, MembersLearnFromTheirOwnRowsAndShareTheirMeanOffsets) {
 
 TEST(EnsembleTest, PredictionIsTheMeanOfTheMembersLogOdds) {
   const TwoMembersData two;
-  auto members = TrainMembers(two.data.features, two.data.targets, two.groups, AllRows(280), 2,
-                              DefaultClassifierDescriptor(), nlohmann::json::object(),
-                              PriorSource::kTrainingRows);
+  auto members = TrainBoth(two, PriorSource::kTrainingRows);
   ASSERT_TRUE(members.ok()) << members.status().ToString();
   EXPECT_EQ(members->offsets, LogOddsOffsets{});
   const Eigen::MatrixXf rows = two.data.features.topRows(20);
@@ -116,20 +118,25 @@ TEST(EnsembleTest, PredictionIsTheMeanOfTheMembersLogOdds) {
   EXPECT_FALSE(PredictMeanLogOdds({}, rows).ok());
 }
 
-TEST(EnsembleTest, AMemberWithoutRowsIsNamed) {
+TEST(EnsembleTest, AMemberWithoutTrainOnlyRowsOfItsOwnIsNamed) {
   const testing::Dataset data = testing::MakeSeparableDataset(20, 5);
-  const std::vector<int> train_only(20, TrainOnlyGroupOfMember(0));
-  auto members = TrainMembers(data.features, data.targets, train_only, AllRows(20), 2,
+  std::vector<int> groups(20, TrainOnlyGroupOfMember(0));
+  std::fill(groups.begin(), groups.begin() + 10, 0);  // scored rows train every member
+  auto members = TrainMembers(data.features, data.targets, groups, AllRows(20), 2,
                               DefaultClassifierDescriptor(), nlohmann::json::object(),
                               PriorSource::kTrainingRows);
-  EXPECT_EQ(members.status().message(), "member 1 has no training rows");
+  EXPECT_EQ(members.status().message(), "member 1: no train-only rows of its own");
+  EXPECT_TRUE(TrainMembers(data.features, data.targets, groups, AllRows(20), 1,
+                           DefaultClassifierDescriptor(), nlohmann::json::object(),
+                           PriorSource::kTrainingRows)
+                  .ok());
 }
 
 TEST(EnsembleTest, CrossValidationWithMembersIsTheMeanOfEachMembersOwnRun) {
   const TwoMembersData two;
   auto together = CrossValidate(two.data.features, two.data.targets, two.groups, 4,
                                 DefaultClassifierDescriptor(), nlohmann::json::object(),
-                                PriorSource::kTrainingRows);
+                                PriorSource::kTrainingRows, 2);
   ASSERT_TRUE(together.ok()) << together.status().ToString();
   std::vector<CrossValidationResult> alone;
   for (int member = 0; member < 2; ++member) {
@@ -142,7 +149,8 @@ TEST(EnsembleTest, CrossValidationWithMembersIsTheMeanOfEachMembersOwnRun) {
     alone.push_back(*result);
   }
   // The scored rows come first in both layouts, so row r < 40 is the same row in each. Without
-  // offsets (checked above) a saturated member's float output loses nothing to them.
+  // offsets: each member's own run adds them to its float output, which near 0 or 1 rounds them
+  // away (the offsets are checked in MembersLearnFromTheirOwnRowsAndShareTheirMeanOffsets).
   for (size_t row = 0; row < 40; ++row) {
     for (int label = 0; label < kNumLabels; ++label) {
       const double log_odds =
@@ -153,6 +161,29 @@ TEST(EnsembleTest, CrossValidationWithMembersIsTheMeanOfEachMembersOwnRun) {
     }
   }
   EXPECT_EQ(together->table.segments, 40u);
+}
+
+TEST(EnsembleTest, AModelFileOfMembersPredictsTheirShiftedMeanAndNamesABrokenMember) {
+  const TwoMembersData two;
+  auto members = TrainBoth(two, PriorSource::kTrainingRows);
+  ASSERT_TRUE(members.ok()) << members.status().ToString();
+  ModelFile file;
+  file.classifier_name = "classifier_logreg";
+  file.feature_names = {"f0", "f1", "f2", "f3"};
+  for (const Classifier& member : members->classifiers) file.members.push_back(member.parameters());
+  file.parameters = file.members.front();
+  file.log_odds_offsets = {0.5, -0.5, 0, 0, 1, 0};
+  auto model = AffordanceModel::Create(file, file.feature_names);
+  ASSERT_TRUE(model.ok()) << model.status().ToString();
+  const Eigen::MatrixXf rows = two.data.features.topRows(20);
+  auto predicted = model->Predict(rows);
+  auto expected = PredictMeanLogOdds(members->classifiers, rows);
+  ASSERT_TRUE(predicted.ok() && expected.ok());
+  ApplyLogOddsOffsets(file.log_odds_offsets, &*expected);
+  EXPECT_EQ(*predicted, *expected);
+  file.members[1] = {{"model", "nothing"}};
+  auto broken = AffordanceModel::Create(file, file.feature_names);
+  EXPECT_EQ(broken.status().message().rfind("member 1: ", 0), 0u) << broken.status().message();
 }
 
 }  // namespace

@@ -108,6 +108,10 @@ TEST(ModelFileTest, RefusesMembersThatAreNotTwoOrMoreObjectsOfAVersionTwoFile) {
     other["members"] = bad;
     EXPECT_EQ(ModelFileFromJson(other).status().message(), expected) << bad.dump();
   }
+  nlohmann::json other_parameters = json;
+  other_parameters["parameters"] = {{"model", "b"}};
+  EXPECT_EQ(ModelFileFromJson(other_parameters).status().message(),
+            "model file: parameters must be the first of members in a format_version 2 file");
   nlohmann::json without = json;
   without.erase("members");
   EXPECT_EQ(ModelFileFromJson(without).status().message(), expected);
