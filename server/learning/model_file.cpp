@@ -138,11 +138,17 @@ Status ReadProfileAndEntropy(const json& j, ModelFile* model) {
   return Status::Ok();
 }
 
+bool IsEnsembleFile(const json& j) {
+  return j.at("format_version").get<int>() == kEnsembleModelFileFormatVersion;
+}
+
 Status ReadResults(const json& j, ModelFile* model) {
-  if (!j.contains("parameters") || !j.at("parameters").is_object()) {
-    return MissingOrMistyped("parameters", "an object");
+  if (!IsEnsembleFile(j)) {
+    if (!j.contains("parameters") || !j.at("parameters").is_object()) {
+      return MissingOrMistyped("parameters", "an object");
+    }
+    model->parameters = j.at("parameters");
   }
-  model->parameters = j.at("parameters");
   model->metrics = j.value("metrics", json::object());
   if (!model->metrics.is_object()) return MissingOrMistyped("metrics", "an object");
   model->pipeline = j.value("pipeline", json::object());
@@ -150,11 +156,10 @@ Status ReadResults(const json& j, ModelFile* model) {
   return Status::Ok();
 }
 
-/// The members of a version 2 file (two or more objects, the first also its parameters); a
-/// version 1 file has none.
+/// The members of a version 2 file (two or more objects, the first its parameters, which it
+/// does not repeat); a version 1 file has none.
 Status ReadMembers(const json& j, ModelFile* model) {
-  const bool ensemble = j.at("format_version").get<int>() == kEnsembleModelFileFormatVersion;
-  if (!ensemble) {
+  if (!IsEnsembleFile(j)) {
     if (j.contains("members")) {
       return MissingOrMistyped("members", "absent in a format_version 1 file");
     }
@@ -166,10 +171,11 @@ Status ReadMembers(const json& j, ModelFile* model) {
     return MissingOrMistyped("members",
                              "an array of two or more objects in a format_version 2 file");
   }
-  if (j.at("members").front() != model->parameters) {
-    return MissingOrMistyped("parameters", "the first of members in a format_version 2 file");
+  if (j.contains("parameters")) {
+    return MissingOrMistyped("parameters", "absent in a format_version 2 file (members hold them)");
   }
   model->members = j.at("members").get<std::vector<json>>();
+  model->parameters = model->members.front();
   return Status::Ok();
 }
 
@@ -212,7 +218,7 @@ nlohmann::json ModelFileToJson(const ModelFile& model) {
       {"log_odds_offsets", model.log_odds_offsets},
       {"pipeline", model.pipeline}};
   if (ensemble) {
-    file["parameters"] = model.members.front();
+    file.erase("parameters");
     file["members"] = model.members;
   }
   return file;

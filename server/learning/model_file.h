@@ -42,8 +42,8 @@ struct ModelFile {
   nlohmann::json metrics = nlohmann::json::object();     ///< Table2ToJson of the evaluation, or {}
   nlohmann::json parameters = nlohmann::json::object();  ///< the classifier plugin's own object
   /// Two or more: the model is the mean of these classifiers' log-odds (each the plugin's own
-  /// object, trained as ensemble.h describes) and parameters is the first of them. Empty for
-  /// one classifier.
+  /// object, trained as ensemble.h describes), and a read file's parameters is the first of
+  /// them (the file does not repeat it). Empty for one classifier.
   std::vector<nlohmann::json> members;
   /// Added to the classifier's log-odds of each label before use (a prior shift, see
   /// prior_shift.h); all zero in files that predate it.

@@ -31,9 +31,9 @@ grep -q -- "--model-per-also-train takes no value" "$work/err" ||
 grep -q '"format_version": 1' "$work/one.json" || fail "one model: not format_version 1"
 grep -q '"members"' "$work/one.json" && fail "one model has members"
 grep -q '"format_version": 2' "$work/m.json" || fail "members: not format_version 2"
-# Three classifier objects: parameters and the two members.
+# Two classifier objects, the members (parameters is not repeated).
 classifiers=$(tr -d ' \n' <"$work/m.json" | grep -o '"model":"logistic_regression"' | wc -l)
-[ "$classifiers" -eq 3 ] || fail "members: $classifiers classifier objects, expected 3"
+[ "$classifiers" -eq 2 ] || fail "members: $classifiers classifier objects, expected 2"
 grep -q '"scene_0903"' "$work/m.json" && grep -q '"scene_0904"' "$work/m.json" ||
   fail "members: the model does not list both folders' scenes"
 count() { sed -n 's/^Table II: 2-fold cross-validation by scene, \([0-9]*\) segments$/\1/p' "$1"; }

@@ -86,6 +86,7 @@ TEST(ModelFileTest, MembersMakeAVersionTwoFileWhoseParametersAreTheFirstMember) 
   const nlohmann::json json = ModelFileToJson(model);
   EXPECT_EQ(json["format_version"], 2);
   EXPECT_EQ(json["members"].size(), 2u);
+  EXPECT_FALSE(json.contains("parameters")) << "the first member is not repeated";
   auto parsed = ModelFileFromJson(json);
   ASSERT_TRUE(parsed.ok()) << parsed.status().ToString();
   ExpectSameModel(model, *parsed);
@@ -108,15 +109,16 @@ TEST(ModelFileTest, RefusesMembersThatAreNotTwoOrMoreObjectsOfAVersionTwoFile) {
     other["members"] = bad;
     EXPECT_EQ(ModelFileFromJson(other).status().message(), expected) << bad.dump();
   }
-  nlohmann::json other_parameters = json;
-  other_parameters["parameters"] = {{"model", "b"}};
-  EXPECT_EQ(ModelFileFromJson(other_parameters).status().message(),
-            "model file: parameters must be the first of members in a format_version 2 file");
+  nlohmann::json repeated = json;
+  repeated["parameters"] = {{"model", "a"}};
+  EXPECT_EQ(ModelFileFromJson(repeated).status().message(),
+            "model file: parameters must be absent in a format_version 2 file (members hold them)");
   nlohmann::json without = json;
   without.erase("members");
   EXPECT_EQ(ModelFileFromJson(without).status().message(), expected);
   nlohmann::json version_one = json;
   version_one["format_version"] = 1;
+  version_one["parameters"] = {{"model", "a"}};
   EXPECT_EQ(ModelFileFromJson(version_one).status().message(),
             "model file: members must be absent in a format_version 1 file");
 }
