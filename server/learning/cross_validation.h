@@ -38,7 +38,8 @@ struct CrossValidationResult {
 /// per row. With PriorSource::kScoredRows each fold's output is shifted to the label frequencies
 /// of that fold's scored training rows (ScoredPriorOffsets), as the final model's would be.
 /// With num_members K >= 2 each fold trains K members, one per train-only group -1 ... -K
-/// (TrainOnlyGroupOfMember), and predicts their mean log-odds (TrainMembers, PredictMeanLogOdds).
+/// (TrainOnlyGroupOfMember), and predicts their mean log-odds (TrainMembers, PredictMeanLogOdds);
+/// train-only rows of groups below -K then train no member.
 Result<CrossValidationResult> CrossValidate(
     const Eigen::MatrixXf& features, const std::vector<LabelTruth>& targets,
     const std::vector<int>& group_of_row, int num_folds, const affmap_plugin_descriptor* classifier,

@@ -16,7 +16,8 @@
 namespace affmap {
 
 /// The group id of the train-only rows of member `member` (0, 1, ...): -1 - member. Every
-/// negative group is train-only; member 0's, -1, is the one group of a single model's.
+/// negative group is train-only; member 0's, -1, is the group every train-only row of a single
+/// model gets (kTrainOnlyGroup).
 constexpr int TrainOnlyGroupOfMember(int member) { return -1 - member; }
 
 /// Whether member `member` of num_members trains on a row of this group: every scored row

@@ -55,7 +55,8 @@ struct ModelFile {
 /// The model file as JSON.
 nlohmann::json ModelFileToJson(const ModelFile& model);
 /// Reads a model file's JSON: kUnsupported for another format or version, kInvalidArgument for
-/// missing or mistyped keys, kInvalidValue for labels other than the six in their order.
+/// missing, mistyped or misplaced keys (parameters in version 2, members in version 1),
+/// kInvalidValue for labels other than the six in their order.
 Result<ModelFile> ModelFileFromJson(const nlohmann::json& model_json);
 
 /// The model file as JSON text (indented).

@@ -1,4 +1,5 @@
-// A trained model ready to predict: the model file, its classifier plugin instance, and the
+// A trained model ready to predict: the model file, its classifier plugin instances (one per
+// member), and the
 // check that the pipeline's features are the ones it was trained on.
 #pragma once
 

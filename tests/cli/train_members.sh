@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # `affmap train --model-per-also-train`: with one --also-train folder, or given a value, it is
-# refused (exit 2, the flag named); with two it writes a format_version 2 model of two members, scores the same
-# --scenes segments as without, and `affmap predict` uses that model.
+# refused (exit 2, the flag named); with two it writes a format_version 2 model of two members,
+# scores the same --scenes segments as without, and `affmap predict` uses that model.
 # Usage: train_members.sh AFFMAP_BINARY
 set -euo pipefail
 test_name=train-members
@@ -38,7 +38,7 @@ grep -q '"scene_0903"' "$work/m.json" && grep -q '"scene_0904"' "$work/m.json" |
   fail "members: the model does not list both folders' scenes"
 count() { sed -n 's/^Table II: 2-fold cross-validation by scene, \([0-9]*\) segments$/\1/p' "$1"; }
 [ -n "$(count "$work/one.txt")" ] && [ "$(count "$work/one.txt")" = "$(count "$work/m.txt")" ] ||
-  fail "scored segments: $(count "$work/one.txt") with one model, $(count "$work/m.txt") with members"
+  fail "scored segments: $(count "$work/one.txt") alone, $(count "$work/m.txt") with members"
 
 "$affmap" predict --scene "$work/scored/scene_0901" --model "$work/m.json" \
   --out "$work/p.json" 2>/dev/null

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numeric>
 
@@ -14,8 +15,11 @@
 namespace affmap {
 namespace {
 
-/// The log-odds the code averages (clamped as it clamps).
-double LogOdds(double p) { return ClampedLogOdds(p); }
+/// The log-odds of p clamped to [1e-7, 1 - 1e-7], as the code clamps before averaging.
+double LogOdds(double p) {
+  const double clamped = std::min(std::max(p, 1e-7), 1.0 - 1e-7);
+  return std::log(clamped / (1.0 - clamped));
+}
 
 /// 40 scored rows in 4 scenes (groups 0-3), 120 train-only rows of member 0 (group -1) with the
 /// true labels and 120 of member 1 (group -2) with every label flipped.
