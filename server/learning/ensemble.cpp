@@ -29,6 +29,23 @@ std::vector<Eigen::Index> MemberRows(const std::vector<int>& group_of_row,
   return rows;
 }
 
+/// Whether rows are 0, 1, ..., num_rows - 1: every row, in order.
+bool IsEveryRowInOrder(const std::vector<Eigen::Index>& rows, Eigen::Index num_rows) {
+  if (static_cast<Eigen::Index>(rows.size()) != num_rows) return false;
+  for (size_t i = 0; i < rows.size(); ++i) {
+    if (rows[i] != static_cast<Eigen::Index>(i)) return false;
+  }
+  return true;
+}
+
+/// Trains classifier on the features of rows, without copying the matrix when that is every row.
+Status TrainOnRows(Classifier& classifier, const Eigen::MatrixXf& features,
+                   const std::vector<Eigen::Index>& rows, const std::vector<LabelTruth>& targets,
+                   const nlohmann::json& options) {
+  if (IsEveryRowInOrder(rows, features.rows())) return classifier.Train(features, targets, options);
+  return classifier.Train(features(rows, Eigen::all), targets, options);
+}
+
 }  // namespace
 
 bool MemberTrainsOn(int group, int member, int num_members) {
@@ -54,7 +71,7 @@ Result<TrainedMembers> TrainMembers(const Eigen::MatrixXf& features,
     Result<Classifier> classifier = Classifier::Create(descriptor);
     if (!classifier.ok()) return classifier.status();
     const std::vector<LabelTruth> member_targets = Select(targets, rows);
-    Status status = classifier->Train(features(rows, Eigen::all), member_targets, options);
+    Status status = TrainOnRows(*classifier, features, rows, member_targets, options);
     if (!status.ok()) return Status(status.code(), name + status.message());
     const LogOddsOffsets offsets = PriorOffsets(prior, member_targets, Select(group_of_row, rows));
     for (int label = 0; label < kNumLabels; ++label) {

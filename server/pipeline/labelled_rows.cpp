@@ -95,7 +95,12 @@ Result<LabelledRows> BuildLabelledRows(const std::vector<std::filesystem::path>&
   return std::move(buffer.rows);
 }
 
-Status AppendLabelledRows(LabelledRows& into, LabelledRows more, bool train_only) {
+Status AppendLabelledRows(LabelledRows& into, LabelledRows more,
+                          std::optional<int> train_only_group) {
+  if (train_only_group && *train_only_group >= 0) {
+    return Status(ErrorCode::kInvalidArgument,
+                  "train-only group " + std::to_string(*train_only_group) + " is not negative");
+  }
   if (more.feature_names != into.feature_names) {
     return Status(ErrorCode::kInvalidArgument, "rows to append have other feature columns");
   }
@@ -111,13 +116,13 @@ Status AppendLabelledRows(LabelledRows& into, LabelledRows more, bool train_only
   into.features.bottomRows(more.features.rows()) = more.features;
   for (size_t r = 0; r < more.truth.size(); ++r) {
     into.truth.push_back(more.truth[r]);
-    into.group.push_back(train_only ? kTrainOnlyGroup : more.group[r] + scene_offset);
+    into.group.push_back(train_only_group ? *train_only_group : more.group[r] + scene_offset);
     RowOrigin origin = more.origin[r];
     origin.scene += scene_offset;
     into.origin.push_back(origin);
   }
   for (auto& name : more.scene_names) into.scene_names.push_back(std::move(name));
-  if (!train_only) into.segmentation.Add(more.segmentation);
+  if (!train_only_group) into.segmentation.Add(more.segmentation);
   return Status::Ok();
 }
 

@@ -5,6 +5,7 @@
 #include <Eigen/Core>
 #include <filesystem>
 #include <iosfwd>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -45,9 +46,12 @@ Result<LabelledRows> BuildLabelledRows(const std::vector<std::filesystem::path>&
                                        const FeatureExtractor& extractor,
                                        const PipelineConfig& config, std::ostream& progress);
 
-/// Appends the rows of `more` to `into` (scene indices shifted past into's). Train-only rows
-/// (train_only) get kTrainOnlyGroup: cross-validation trains every fold on them and scores none. An
-/// error when the feature names or the robot profiles differ.
-Status AppendLabelledRows(LabelledRows& into, LabelledRows more, bool train_only);
+/// Appends the rows of `more` to `into` (scene indices shifted past into's). With a
+/// train_only_group (negative: kTrainOnlyGroup, or a member's TrainOnlyGroupOfMember) every row
+/// appended gets it: cross-validation trains on them and scores none. Without, they are scored
+/// rows, each in its own scene's group. An error when the group is not negative, or the feature
+/// names or the robot profiles differ.
+Status AppendLabelledRows(LabelledRows& into, LabelledRows more,
+                          std::optional<int> train_only_group);
 
 }  // namespace affmap

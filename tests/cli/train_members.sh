@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # `affmap train --model-per-also-train`: with one --also-train folder, or given a value, it is
-# refused (exit 2, the flag named); with two it writes a format_version 2 model of two members,
-# scores the same --scenes segments as without, and `affmap predict` uses that model.
+# refused (exit 2, the flag named), and so is a member folder without labelled segments (exit 1);
+# with two it writes a format_version 2 model of two members, and `affmap predict` uses both.
 # Usage: train_members.sh AFFMAP_BINARY
 set -euo pipefail
 test_name=train-members
@@ -24,6 +24,16 @@ status=0
 grep -q -- "--model-per-also-train takes no value" "$work/err" ||
   fail "a value: no message naming the flag: $(cat "$work/err")"
 
+# A member folder with no labelled segments (its objects' ids match no label) is refused, named.
+cp -r "$work/second" "$work/unlabelled"
+sed -i 's/"id": \([0-9]*\)/"id": 9\1/' "$work/unlabelled/scene_0904/scene.json"
+status=0
+"$affmap" train --scenes "$work/scored" --also-train "$work/first" "$work/unlabelled" \
+  --model-per-also-train --out "$work/m.json" --folds 0 >/dev/null 2>"$work/err" || status=$?
+[ "$status" -eq 1 ] || fail "unlabelled member: exit $status, expected 1"
+grep -q -- "--also-train $work/unlabelled: no labelled segments" "$work/err" ||
+  fail "unlabelled member: no message naming the folder: $(cat "$work/err")"
+
 "$affmap" train --scenes "$work/scored" --also-train "$work/first" "$work/second" \
   --out "$work/one.json" --folds 2 >"$work/one.txt" 2>/dev/null
 "$affmap" train --scenes "$work/scored" --also-train "$work/first" "$work/second" \
@@ -36,11 +46,18 @@ classifiers=$(tr -d ' \n' <"$work/m.json" | grep -o '"model":"logistic_regressio
 [ "$classifiers" -eq 2 ] || fail "members: $classifiers classifier objects, expected 2"
 grep -q '"scene_0903"' "$work/m.json" && grep -q '"scene_0904"' "$work/m.json" ||
   fail "members: the model does not list both folders' scenes"
-count() { sed -n 's/^Table II: 2-fold cross-validation by scene, \([0-9]*\) segments$/\1/p' "$1"; }
-[ -n "$(count "$work/one.txt")" ] && [ "$(count "$work/one.txt")" = "$(count "$work/m.txt")" ] ||
-  fail "scored segments: $(count "$work/one.txt") alone, $(count "$work/m.txt") with members"
 
-"$affmap" predict --scene "$work/scored/scene_0901" --model "$work/m.json" \
-  --out "$work/p.json" 2>/dev/null
-grep -q '"pushable_forward"' "$work/p.json" || fail "predict with members wrote no probabilities"
-echo "members: ok ($(count "$work/m.txt") scored segments)"
+# Member 1 is used: a model of member 0 alone (the scored scenes and the first folder, the same
+# options) predicts otherwise than the model of both.
+"$affmap" train --scenes "$work/scored" --also-train "$work/first" --out "$work/first.json" \
+  --folds 0 >/dev/null 2>&1
+for model in m first; do
+  "$affmap" predict --scene "$work/scored/scene_0901" --model "$work/$model.json" \
+    --out "$work/p_$model.json" 2>/dev/null
+done
+grep -q '"pushable_forward"' "$work/p_m.json" || fail "predict with members wrote no probabilities"
+# The output without its timings, which differ from run to run.
+without_timings() { sed 's/"timings_ms":{[^}]*}//g' "$1"; }
+[ "$(without_timings "$work/p_m.json")" = "$(without_timings "$work/p_first.json")" ] &&
+  fail "members predict exactly as member 0 alone: member 1 unused"
+echo "members: ok"

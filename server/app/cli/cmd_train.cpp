@@ -8,6 +8,7 @@
 #include <fstream>
 #include <iostream>
 #include <numeric>
+#include <optional>
 #include <set>
 
 #include "app/cli/pipeline_setup.h"
@@ -104,25 +105,19 @@ Result<std::vector<std::vector<std::filesystem::path>>> MemberFolders(
   return members;
 }
 
-/// Appends the rows of one member's scene folders (named by root in errors) as train-only rows
-/// of its own group; a member of several with no rows is an error.
+/// Appends the rows of member `member`'s scene folders as train-only rows of its own group. When
+/// the member has a root of its own (own_root) and no labelled segments, that is an error naming
+/// the root.
 Status AppendMemberRows(const std::vector<std::filesystem::path>& folders, int member,
-                        int num_members, const std::string& root, const FeatureExtractor& extractor,
-                        const PipelineConfig& config, LabelledRows* rows) {
+                        const std::optional<std::string>& own_root,
+                        const FeatureExtractor& extractor, const PipelineConfig& config,
+                        LabelledRows* rows) {
   auto extra = BuildLabelledRows(folders, extractor, config, std::cerr);
   if (!extra.ok()) return extra.status();
-  if (num_members > 1 && extra->truth.empty()) {
-    return Status(ErrorCode::kInvalidValue, "--also-train " + root + ": no labelled segments");
+  if (own_root && extra->truth.empty()) {
+    return Status(ErrorCode::kInvalidValue, "--also-train " + *own_root + ": no labelled segments");
   }
-  const size_t first = rows->group.size();
-  if (Status added = AppendLabelledRows(*rows, std::move(*extra), /*train_only=*/true);
-      !added.ok()) {
-    return added;
-  }
-  for (size_t r = first; r < rows->group.size(); ++r) {
-    rows->group[r] = TrainOnlyGroupOfMember(member);
-  }
-  return Status::Ok();
+  return AppendLabelledRows(*rows, std::move(*extra), TrainOnlyGroupOfMember(member));
 }
 
 ModelFile DescribeModel(const LabelledRows& rows, const Classifier& classifier,
@@ -220,9 +215,10 @@ int RunTrain(const Args& args) {
   auto rows = BuildLabelledRows(*scored_folders, *extractor, config, std::cerr);
   if (!rows.ok()) return Failure("train", rows.status());
   for (size_t member = 0; member < member_folders->size(); ++member) {
-    const std::string& root = model_per_also_train ? train_roots[member] : train_roots.front();
+    const auto own_root =
+        model_per_also_train ? std::optional<std::string>(train_roots[member]) : std::nullopt;
     if (Status added = AppendMemberRows((*member_folders)[member], static_cast<int>(member),
-                                        num_members, root, *extractor, config, &*rows);
+                                        own_root, *extractor, config, &*rows);
         !added.ok()) {
       return Failure("train", added);
     }

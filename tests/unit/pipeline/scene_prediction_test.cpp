@@ -174,7 +174,7 @@ TEST(ScenePredictionTest, AppendedTrainOnlyRowsKeepTheirOriginAndNeedTheSameProf
   ASSERT_GT(extra_count, 0u);
   const Eigen::VectorXf last_extra_row = extra_rows->features.row(extra_count - 1).transpose();
   const Eigen::VectorXf first_row = rows->features.row(0).transpose();
-  ASSERT_TRUE(AppendLabelledRows(*rows, std::move(*extra_rows), /*train_only=*/true).ok());
+  ASSERT_TRUE(AppendLabelledRows(*rows, std::move(*extra_rows), kTrainOnlyGroup).ok());
   ASSERT_EQ(rows->truth.size(), scored_count + extra_count);
   ASSERT_EQ(static_cast<size_t>(rows->features.rows()), scored_count + extra_count);
   EXPECT_EQ(rows->scene_names.size(), 2u);
@@ -187,16 +187,27 @@ TEST(ScenePredictionTest, AppendedTrainOnlyRowsKeepTheirOriginAndNeedTheSameProf
   // Scored rows appended keep their own scene as their group, past the scenes before them.
   auto more_scored = BuildLabelledRows({extra.folder}, *extractor, PipelineConfig{}, progress);
   ASSERT_TRUE(more_scored.ok());
-  ASSERT_TRUE(AppendLabelledRows(*rows, std::move(*more_scored), /*train_only=*/false).ok());
+  ASSERT_TRUE(AppendLabelledRows(*rows, std::move(*more_scored), std::nullopt).ok());
   EXPECT_EQ(rows->group.back(), 2);
   EXPECT_GT(rows->segmentation.views, scored_views);
   EXPECT_EQ(rows->origin.back().scene, 2);
   EXPECT_EQ(rows->scene_names.size(), 3u);
   const size_t before_refusal = rows->truth.size();
-  const Status refused = AppendLabelledRows(*rows, std::move(*small_rows), true);
+  const Status refused = AppendLabelledRows(*rows, std::move(*small_rows), kTrainOnlyGroup);
   ASSERT_FALSE(refused.ok());
   EXPECT_NE(refused.message().find("robot profiles"), std::string::npos);
   EXPECT_EQ(rows->truth.size(), before_refusal);  // nothing appended
+  // A member's own train-only group is kept; a group that would be scored is refused.
+  auto member_rows = BuildLabelledRows({extra.folder}, *extractor, PipelineConfig{}, progress);
+  auto scored_group_rows = member_rows;
+  ASSERT_TRUE(member_rows.ok());
+  ASSERT_TRUE(AppendLabelledRows(*rows, std::move(*member_rows), -3).ok());
+  EXPECT_EQ(rows->group.back(), -3);
+  EXPECT_EQ(rows->group[before_refusal], -3);
+  const size_t before_scored_group = rows->truth.size();
+  const Status not_negative = AppendLabelledRows(*rows, std::move(*scored_group_rows), 0);
+  EXPECT_EQ(not_negative.message(), "train-only group 0 is not negative");
+  EXPECT_EQ(rows->truth.size(), before_scored_group);
   for (const Scene* scene : {&scored, &extra, &other_profile}) {
     fs::remove_all(scene->folder.parent_path());
   }
