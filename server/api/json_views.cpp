@@ -1,5 +1,7 @@
 #include "api/json_views.h"
 
+#include <algorithm>
+
 #include "learning/model_file.h"
 
 namespace affmap::api {
@@ -93,6 +95,7 @@ nlohmann::json ModelJson(const store::ModelRecord& model, bool active) {
     if (auto file = ParseModelFile(model.model_json); file.ok()) {
       json["classifier"] = file->classifier_name;
       json["num_features"] = file->feature_names.size();
+      json["num_members"] = std::max<size_t>(1, file->members.size());
     }
   }
   return json;

@@ -12,8 +12,13 @@
 namespace affmap::api {
 namespace {
 
-/// "first-last" or "n" as a seed range.
-Result<std::pair<uint64_t, uint64_t>> SeedRange(const std::string& text) {
+/// The most seeds one range of a training request generates scenes for.
+constexpr uint64_t kMaxSeedsPerRange = 200;
+/// The most members a model of members trained by the server has.
+constexpr size_t kMaxMembers = 8;
+
+/// "first-last" or "n" as a seed range; errors name the request's key.
+Result<std::pair<uint64_t, uint64_t>> SeedRange(const std::string& text, const std::string& key) {
   const size_t dash = text.find('-');
   const std::string first = text.substr(0, dash);
   const std::string last = dash == std::string::npos ? first : text.substr(dash + 1);
@@ -22,12 +27,45 @@ Result<std::pair<uint64_t, uint64_t>> SeedRange(const std::string& text) {
   auto [pb, eb] = std::from_chars(last.data(), last.data() + last.size(), b);
   if (first.empty() || last.empty() || ea != std::errc() || eb != std::errc() ||
       pa != first.data() + first.size() || pb != last.data() + last.size() || a < 1 || b < a ||
-      b - a >= 200) {
-    return Status(
-        ErrorCode::kInvalidValue,
-        "synthetic_seeds must be 'first-last' with 1 <= first <= last, at most 200 seeds");
+      b - a >= kMaxSeedsPerRange) {
+    return Status(ErrorCode::kInvalidValue,
+                  key + " must be 'first-last' with 1 <= first <= last, at most " +
+                      std::to_string(kMaxSeedsPerRange) + " seeds");
   }
   return std::make_pair(a, b);
+}
+
+/// The members' seed ranges of "member_seeds": 2 to kMaxMembers disjoint ranges, and only with
+/// "maps" (the members share the labelled segments) and without "synthetic_seeds".
+Result<std::vector<std::pair<uint64_t, uint64_t>>> MemberSeeds(const nlohmann::json& body) {
+  const auto& texts = body["member_seeds"];
+  if (body.contains("synthetic_seeds")) {
+    return Status(ErrorCode::kInvalidValue,
+                  "give 'synthetic_seeds' (one model) or 'member_seeds' (one member per range), "
+                  "not both");
+  }
+  if (!body.contains("maps")) {
+    return Status(ErrorCode::kInvalidValue,
+                  "member_seeds needs 'maps': every member trains on their labelled segments");
+  }
+  if (texts.size() < 2 || texts.size() > kMaxMembers) {
+    return Status(ErrorCode::kInvalidValue,
+                  "member_seeds must hold 2 to " + std::to_string(kMaxMembers) + " seed ranges");
+  }
+  std::vector<std::pair<uint64_t, uint64_t>> ranges;
+  for (const auto& text : texts) {
+    auto range = SeedRange(text.get<std::string>(), "member_seeds");
+    if (!range.ok()) return range.status();
+    for (const auto& [first, last] : ranges) {
+      if (range->first <= last && first <= range->second) {
+        return Status(ErrorCode::kInvalidValue, "member_seeds: range " + text.get<std::string>() +
+                                                    " overlaps another: each member's scenes "
+                                                    "are its own");
+      }
+    }
+    ranges.push_back(*range);
+  }
+  return ranges;
 }
 
 Result<TrainRequest> TrainRequestOf(const nlohmann::json& body) {
@@ -38,9 +76,14 @@ Result<TrainRequest> TrainRequestOf(const nlohmann::json& body) {
     request.maps = body["maps"].get<std::vector<std::string>>();
   }
   if (body.contains("synthetic_seeds")) {
-    auto seeds = SeedRange(body["synthetic_seeds"].get<std::string>());
+    auto seeds = SeedRange(body["synthetic_seeds"].get<std::string>(), "synthetic_seeds");
     if (!seeds.ok()) return seeds.status();
     request.synthetic_seeds = *seeds;
+  }
+  if (body.contains("member_seeds")) {
+    auto members = MemberSeeds(body);
+    if (!members.ok()) return members.status();
+    request.member_seeds = std::move(*members);
   }
   if (!request.use_labelled && !request.synthetic_seeds) {
     return Status(ErrorCode::kInvalidValue,

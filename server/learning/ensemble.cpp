@@ -82,6 +82,17 @@ Result<TrainedMembers> TrainMembers(const Eigen::MatrixXf& features,
   return trained;
 }
 
+void RecordTrainedMembers(const TrainedMembers& trained, ModelFile* model) {
+  model->parameters = trained.classifiers.front().parameters();
+  model->members.clear();
+  if (trained.classifiers.size() >= 2) {
+    for (const Classifier& member : trained.classifiers) {
+      model->members.push_back(member.parameters());
+    }
+  }
+  model->log_odds_offsets = trained.offsets;
+}
+
 Result<std::vector<LabelProbabilities>> PredictMeanLogOdds(
     const std::vector<Classifier>& classifiers, const Eigen::MatrixXf& features) {
   if (classifiers.empty()) return Status(ErrorCode::kInvalidArgument, "no classifiers");

@@ -10,6 +10,7 @@
 #include "core/labels.h"
 #include "core/status.h"
 #include "learning/classifier.h"
+#include "learning/model_file.h"
 #include "learning/prior_shift.h"
 #include "sdk/affmap_plugin.h"
 
@@ -40,6 +41,10 @@ Result<TrainedMembers> TrainMembers(const Eigen::MatrixXf& features,
                                     const std::vector<Eigen::Index>& candidate_rows,
                                     int num_members, const affmap_plugin_descriptor* descriptor,
                                     const nlohmann::json& options, PriorSource prior);
+
+/// Records trained members in model: the first's parameters, every member's when there are two
+/// or more (a format_version 2 file), and their offsets.
+void RecordTrainedMembers(const TrainedMembers& trained, ModelFile* model);
 
 /// Probabilities from the mean of the classifiers' log-odds (ClampedLogOdds of each); one
 /// classifier's output unchanged. No offsets are applied.

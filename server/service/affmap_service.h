@@ -5,6 +5,7 @@
 
 #include <atomic>
 #include <cstdint>
+#include <filesystem>
 #include <functional>
 #include <memory>
 #include <mutex>
@@ -23,6 +24,10 @@
 #include "store/store.h"
 
 namespace affmap {
+
+struct LabelledRows;
+struct ModelFile;
+struct TrainingRows;
 
 /// One scan upload: the cloud file's bytes and the meta JSON of the API.
 struct UploadRequest {
@@ -61,6 +66,10 @@ struct TrainRequest {
   std::vector<std::string> maps;  ///< labelled segments of these maps
   bool use_labelled = false;      ///< true when "maps" was given
   std::optional<std::pair<uint64_t, uint64_t>> synthetic_seeds;  ///< generated scenes
+  /// A model of members (two or more): member m trains on the labelled segments and the scenes
+  /// generated from member_seeds[m] alone; their log-odds are averaged (ensemble.h). Disjoint
+  /// ranges; empty for one classifier.
+  std::vector<std::pair<uint64_t, uint64_t>> member_seeds;
   int folds = 4;
   /// The classifier plugin's own training options (`affmap train --options`; a JSON object, "l2"
   /// included), checked by the plugin before any job starts.
@@ -193,6 +202,20 @@ class AffmapService {
   Result<store::Rescore> ScoreStoredSegments(const AffordanceModel& model, int64_t after_id,
                                              int64_t* last_read_id) const;
   void RunTraining(int64_t job_id, TrainRequest request);
+  /// Appends the rows of the request's generated scenes: synthetic_seeds' (train-only when the
+  /// num_scans labelled scans number at least the folds, scored otherwise), and each member's of
+  /// member_seeds as its own train-only rows (an error with fewer scans than folds).
+  Status AppendGeneratedScenes(store::JobRecord& job, const TrainRequest& request, int num_scans,
+                               TrainingRows* rows);
+  /// The labelled rows of the scenes generated from seeds (first, last) in folder, which is
+  /// removed afterwards.
+  Result<LabelledRows> GeneratedSceneRows(std::pair<uint64_t, uint64_t> seeds,
+                                          const RobotProfile& profile,
+                                          const std::filesystem::path& folder) const;
+  /// Cross-validates (when the scored groups number at least the folds) and trains the request's
+  /// classifier, or its members, on rows: the model file, Table II in its metrics.
+  Result<ModelFile> TrainModelFile(store::JobRecord& job, const TrainRequest& request,
+                                   const TrainingRows& rows);
   void UpdateJob(store::JobRecord& job, const std::string& state, double progress,
                  const std::string& message);
 

@@ -5,12 +5,15 @@
 #include <cstdio>
 #include <filesystem>
 #include <map>
+#include <numeric>
+#include <optional>
 #include <set>
 #include <sstream>
 
 #include "grouping/entropy.h"
 #include "learning/classifier.h"
 #include "learning/cross_validation.h"
+#include "learning/ensemble.h"
 #include "learning/metrics.h"
 #include "learning/monotone_constraints.h"
 #include "pipeline/labelled_rows.h"
@@ -20,7 +23,6 @@
 #include "synth/generator.h"
 
 namespace affmap {
-namespace {
 
 /// Feature rows with their truth and groups, from any source.
 struct TrainingRows {
@@ -30,12 +32,49 @@ struct TrainingRows {
   std::vector<std::string> sources;
 };
 
+namespace {
+
 Eigen::MatrixXf ToMatrix(const std::vector<std::vector<float>>& rows, size_t cols) {
   Eigen::MatrixXf m(rows.size(), cols);
   for (size_t r = 0; r < rows.size(); ++r) {
     for (size_t c = 0; c < cols; ++c) m(r, c) = rows[r][c];
   }
   return m;
+}
+
+/// Appends the labelled segments of stored scans to rows, one cross-validation group per scan
+/// numbered densely from 0 (a scan id need not fit an int, and a negative group would mean "train
+/// only"). Segments of another feature width or without labels are left out. Returns the number of
+/// scans.
+int AppendLabelledScans(const std::vector<store::SegmentRecord>& labelled, size_t cols,
+                        TrainingRows* rows) {
+  std::map<int64_t, int> group_of_scan;
+  for (const auto& segment : labelled) {
+    if (segment.features.size() != cols || !segment.labels) continue;
+    rows->features.push_back(segment.features);
+    rows->truth.push_back(segment.labels->labels);
+    const int next_group = static_cast<int>(group_of_scan.size());
+    rows->group.push_back(group_of_scan.try_emplace(segment.scan_id, next_group).first->second);
+  }
+  rows->sources.push_back(std::to_string(rows->truth.size()) + " labelled segments");
+  return static_cast<int>(group_of_scan.size());
+}
+
+/// Appends generated scenes' rows to rows: all in train_only_group when given, else each in its
+/// scene's group after the first group_offset groups.
+void AppendSceneRows(const LabelledRows& scene_rows, std::optional<int> train_only_group,
+                     int group_offset, TrainingRows* rows) {
+  const auto cols = static_cast<size_t>(scene_rows.features.cols());
+  for (Eigen::Index r = 0; r < scene_rows.features.rows(); ++r) {
+    std::vector<float> row(cols);
+    for (size_t c = 0; c < cols; ++c) row[c] = scene_rows.features(r, static_cast<Eigen::Index>(c));
+    rows->features.push_back(std::move(row));
+    rows->truth.push_back(scene_rows.truth[r]);
+    rows->group.push_back(train_only_group ? *train_only_group
+                                           : group_offset + scene_rows.group[r]);
+  }
+  rows->sources.push_back(std::to_string(scene_rows.truth.size()) + " segments of " +
+                          std::to_string(scene_rows.scene_names.size()) + " generated scenes");
 }
 
 /// Ok when the classifier plugin accepts options; its refusal otherwise. Only the plugin knows
@@ -145,96 +184,28 @@ void AffmapService::RunTraining(int64_t job_id, TrainRequest request) {
     UpdateJob(job, "failed", job.progress, status.message());
   };
   UpdateJob(job, "running", 0.05, "gathering labelled segments");
-  const size_t cols = FeatureNames().size();
   TrainingRows rows;
-  // Cross-validation groups: one per scan, numbered densely (a scan id need not fit an int, and
-  // a negative group would mean "train only"), then one per generated scene.
-  std::map<int64_t, int> group_of_scan;
+  int num_scans = 0;
   if (request.use_labelled) {
     auto labelled = store_->LabelledSegments(request.maps);
     if (!labelled.ok()) return fail(labelled.status());
-    for (const auto& s : *labelled) {
-      if (s.features.size() != cols || !s.labels) continue;
-      rows.features.push_back(s.features);
-      rows.truth.push_back(s.labels->labels);
-      const int next_group = static_cast<int>(group_of_scan.size());
-      rows.group.push_back(group_of_scan.try_emplace(s.scan_id, next_group).first->second);
-    }
-    rows.sources.push_back(std::to_string(rows.truth.size()) + " labelled segments");
+    num_scans = AppendLabelledScans(*labelled, FeatureNames().size(), &rows);
   }
-  if (request.synthetic_seeds) {
-    UpdateJob(job, "running", 0.1, "generating scenes");
-    const auto folder = std::filesystem::path(config_.data_dir) / "jobs" / std::to_string(job_id);
-    synth::SynthOptions synth;
-    synth.out_dir = folder;
-    synth.first_seed = request.synthetic_seeds->first;
-    synth.last_seed = request.synthetic_seeds->second;
-    synth.profile = runtime_->Active()->model.file().robot_profile;
-    std::ostringstream progress;
-    if (Status generated = synth::GenerateScenes(synth, progress); !generated.ok())
-      return fail(generated);
-    UpdateJob(job, "running", 0.3, "segmenting generated scenes");
-    auto folders = FindSceneFolders({folder});
-    if (!folders.ok()) return fail(folders.status());
-    auto scene_rows =
-        BuildLabelledRows(*folders, runtime_->extractor(), runtime_->options().pipeline, progress);
-    std::error_code ignored;
-    std::filesystem::remove_all(folder, ignored);
-    if (!scene_rows.ok()) return fail(scene_rows.status());
-    // With enough labelled scans to cross-validate, the generated scenes train every fold and
-    // Table II scores the site's own scans; otherwise the scenes are scored too.
-    const bool scenes_train_only = static_cast<int>(group_of_scan.size()) >= request.folds;
-    const int group_offset = static_cast<int>(group_of_scan.size());  // after the scans'
-    for (Eigen::Index r = 0; r < scene_rows->features.rows(); ++r) {
-      std::vector<float> row(cols);
-      for (size_t c = 0; c < cols; ++c) row[c] = scene_rows->features(r, c);
-      rows.features.push_back(std::move(row));
-      rows.truth.push_back(scene_rows->truth[r]);
-      rows.group.push_back(scenes_train_only ? kTrainOnlyGroup
-                                             : group_offset + scene_rows->group[r]);
-    }
-    rows.sources.push_back(std::to_string(scene_rows->truth.size()) + " segments of " +
-                           std::to_string(scene_rows->scene_names.size()) + " generated scenes");
+  if (Status generated = AppendGeneratedScenes(job, request, num_scans, &rows); !generated.ok()) {
+    return fail(generated);
   }
   if (rows.truth.size() < 10) {
     return fail(Status(ErrorCode::kInvalidValue,
                        "only " + std::to_string(rows.truth.size()) +
                            " labelled segments: at least 10 are needed to train"));
   }
-  const Eigen::MatrixXf features = ToMatrix(rows.features, cols);
-  const nlohmann::json& options = request.options;
-  nlohmann::json table2 = nullptr;
-  std::set<int> groups(rows.group.begin(), rows.group.end());
-  groups.erase(kTrainOnlyGroup);  // train-only rows are no cross-validation group
-  if (request.folds >= 2 && static_cast<int>(groups.size()) >= request.folds) {
-    UpdateJob(job, "running", 0.6, "cross-validating");
-    auto cv = CrossValidate(features, rows.truth, rows.group, request.folds,
-                            runtime_->Classifier(request.classifier), options, request.prior);
-    if (!cv.ok()) return fail(cv.status());
-    table2 = Table2ToJson(cv->table);
-  }
-  UpdateJob(job, "running", 0.85, "training the final model");
-  auto classifier = Classifier::Create(runtime_->Classifier(request.classifier));
-  if (!classifier.ok()) return fail(classifier.status());
-  if (Status trained = classifier->Train(features, rows.truth, options); !trained.ok()) {
-    return fail(trained);
-  }
-  ModelFile file;
-  file.classifier_name = classifier->name();
-  file.classifier_version = classifier->version();
-  file.feature_names = FeatureNames();
-  file.robot_profile = runtime_->Active()->model.file().robot_profile;
-  file.training.scenes = rows.sources;
-  file.training.segments = rows.truth.size();
-  file.training.created_at = CurrentUtcTimestamp();
-  file.parameters = classifier->parameters();
-  file.pipeline = runtime_->pipeline_record();
-  file.log_odds_offsets = PriorOffsets(request.prior, rows.truth, rows.group);
-  if (!table2.is_null()) file.metrics = {{"cross_validation", table2}, {"folds", request.folds}};
+  auto file = TrainModelFile(job, request, rows);
+  if (!file.ok()) return fail(file.status());
   store::ModelRecord record;
   record.name = request.name.empty() ? "model of job " + std::to_string(job_id) : request.name;
   record.source = "trained";
-  record.model_json = ModelFileToString(file);
+  record.model_json = ModelFileToString(*file);
+  const nlohmann::json table2 = file->metrics.value("cross_validation", nlohmann::json(nullptr));
   record.metrics_json = table2.is_null() ? "" : table2.dump();
   record.created_at = store::NowRfc3339();
   auto model_id = store_->InsertModel(record);
@@ -245,10 +216,101 @@ void AffmapService::RunTraining(int64_t job_id, TrainRequest request) {
   }
   job.result_json = nlohmann::json{{"model_id", *model_id}, {"table2", table2}}.dump();
   const bool unshifted =
-      request.prior == PriorSource::kScoredRows && file.log_odds_offsets == LogOddsOffsets{};
+      request.prior == PriorSource::kScoredRows && file->log_odds_offsets == LogOddsOffsets{};
   UpdateJob(job, "succeeded", 1.0,
             "trained on " + std::to_string(rows.truth.size()) + " segments" +
                 (unshifted ? "; prior \"scored\": every row was scored, no shift" : ""));
+}
+
+Status AffmapService::AppendGeneratedScenes(store::JobRecord& job, const TrainRequest& request,
+                                            int num_scans, TrainingRows* rows) {
+  const auto folder = std::filesystem::path(config_.data_dir) / "jobs" / std::to_string(job.id);
+  const RobotProfile profile = runtime_->Active()->model.file().robot_profile;
+  if (request.synthetic_seeds) {
+    UpdateJob(job, "running", 0.1, "generating and segmenting scenes");
+    auto scene_rows = GeneratedSceneRows(*request.synthetic_seeds, profile, folder);
+    if (!scene_rows.ok()) return scene_rows.status();
+    // With enough labelled scans to cross-validate, the generated scenes train every fold and
+    // Table II scores the site's own scans; otherwise the scenes are scored too.
+    const bool train_only = num_scans >= request.folds;
+    AppendSceneRows(*scene_rows, train_only ? std::optional<int>(kTrainOnlyGroup) : std::nullopt,
+                    num_scans, rows);
+  }
+  if (!request.member_seeds.empty() && num_scans < request.folds) {
+    return Status(ErrorCode::kInvalidValue,
+                  "member_seeds: each member's generated scenes train only, which needs at least "
+                  "as many labelled scans as folds (" +
+                      std::to_string(num_scans) + " scans, " + std::to_string(request.folds) +
+                      " folds)");
+  }
+  const int num_members = static_cast<int>(request.member_seeds.size());
+  for (int member = 0; member < num_members; ++member) {
+    UpdateJob(job, "running", 0.1 + 0.5 * member / num_members,
+              "generating and segmenting the scenes of member " + std::to_string(member + 1) +
+                  " of " + std::to_string(num_members));
+    auto scene_rows = GeneratedSceneRows(request.member_seeds[member], profile, folder);
+    if (!scene_rows.ok()) return scene_rows.status();
+    AppendSceneRows(*scene_rows, TrainOnlyGroupOfMember(member), num_scans, rows);
+  }
+  return Status::Ok();
+}
+
+Result<LabelledRows> AffmapService::GeneratedSceneRows(std::pair<uint64_t, uint64_t> seeds,
+                                                       const RobotProfile& profile,
+                                                       const std::filesystem::path& folder) const {
+  synth::SynthOptions synth;
+  synth.out_dir = folder;
+  synth.first_seed = seeds.first;
+  synth.last_seed = seeds.second;
+  synth.profile = profile;
+  Result<LabelledRows> scene_rows = [&]() -> Result<LabelledRows> {
+    std::ostringstream progress;
+    if (Status generated = synth::GenerateScenes(synth, progress); !generated.ok()) {
+      return generated;
+    }
+    auto folders = FindSceneFolders({folder});
+    if (!folders.ok()) return folders.status();
+    return BuildLabelledRows(*folders, runtime_->extractor(), runtime_->options().pipeline,
+                             progress);
+  }();
+  std::error_code ignored;
+  std::filesystem::remove_all(folder, ignored);
+  return scene_rows;
+}
+
+Result<ModelFile> AffmapService::TrainModelFile(store::JobRecord& job, const TrainRequest& request,
+                                                const TrainingRows& rows) {
+  const Eigen::MatrixXf features = ToMatrix(rows.features, FeatureNames().size());
+  const affmap_plugin_descriptor* descriptor = runtime_->Classifier(request.classifier);
+  const int num_members = std::max<int>(1, static_cast<int>(request.member_seeds.size()));
+  ModelFile file;
+  std::set<int> groups;  // the scored groups; train-only rows (negative) are none
+  for (int group : rows.group) {
+    if (group >= 0) groups.insert(group);
+  }
+  if (request.folds >= 2 && static_cast<int>(groups.size()) >= request.folds) {
+    UpdateJob(job, "running", 0.6, "cross-validating");
+    auto cv = CrossValidate(features, rows.truth, rows.group, request.folds, descriptor,
+                            request.options, request.prior, num_members);
+    if (!cv.ok()) return cv.status();
+    file.metrics = {{"cross_validation", Table2ToJson(cv->table)}, {"folds", request.folds}};
+  }
+  UpdateJob(job, "running", 0.85, "training the final model");
+  std::vector<Eigen::Index> all_rows(rows.truth.size());
+  std::iota(all_rows.begin(), all_rows.end(), Eigen::Index{0});
+  auto trained = TrainMembers(features, rows.truth, rows.group, all_rows, num_members, descriptor,
+                              request.options, request.prior);
+  if (!trained.ok()) return trained.status();
+  RecordTrainedMembers(*trained, &file);
+  file.classifier_name = trained->classifiers.front().name();
+  file.classifier_version = trained->classifiers.front().version();
+  file.feature_names = FeatureNames();
+  file.robot_profile = runtime_->Active()->model.file().robot_profile;
+  file.training.scenes = rows.sources;
+  file.training.segments = rows.truth.size();
+  file.training.created_at = CurrentUtcTimestamp();
+  file.pipeline = runtime_->pipeline_record();
+  return file;
 }
 
 Result<store::Rescore> AffmapService::ScoreStoredSegments(const AffordanceModel& model,

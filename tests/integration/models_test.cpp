@@ -92,6 +92,19 @@ TEST_F(ModelsTest, BadTrainingRequests) {
   EXPECT_NE(bad_feature->body.find("weight_kg"), std::string::npos) << bad_feature->body;
   EXPECT_TRUE(IsError(PostModel(R"({"synthetic_seeds": "1", "options": {"monotone": "physical"}})"),
                       422, "invalid_value"));  // the logistic regression has no such option
+  // member_seeds: two or more disjoint ranges, with maps and without synthetic_seeds.
+  EXPECT_TRUE(IsError(PostModel(R"({"maps": ["m"], "member_seeds": ["1"]})"), 400, "bad_request"));
+  const std::pair<const char*, const char*> refused_members[] = {
+      {R"({"member_seeds": ["1", "2"]})", "member_seeds needs 'maps'"},
+      {R"({"maps": ["m"], "member_seeds": ["1-3", "3-4"]})", "range 3-4 overlaps another"},
+      {R"({"maps": ["m"], "member_seeds": ["1", "2"], "synthetic_seeds": "3"})", "not both"},
+      {R"({"maps": ["m"], "member_seeds": ["1", "0-2"]})", "member_seeds must be 'first-last'"}};
+  for (const auto& [body, message] : refused_members) {
+    auto refused = PostModel(body);
+    ASSERT_TRUE(refused);
+    EXPECT_TRUE(IsError(refused, 422, "invalid_value")) << body;
+    EXPECT_NE(refused->body.find(message), std::string::npos) << refused->body;
+  }
 }
 
 // The boosted trees plugin trains through the same job and its model is used for uploads.

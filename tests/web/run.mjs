@@ -560,7 +560,30 @@ async function runChecks(context, url, api, scene) {
     await page.click('#train-btn');
     await lastError('422.*positive_weight');
     await page.fill('#train-options', '');
-    return 'bad JSON named on the page; positive_weight 0 refused by the server (422)';
+    // Ranges separated by commas train one member each, and need the map's labels.
+    await page.fill('#train-seeds', '1-2, 3');
+    await page.uncheck('#train-use-map');
+    await page.click('#train-btn');
+    await lastError("one member per seed range trains on this map's labels too");
+    await page.check('#train-use-map');
+    const answered = page.waitForResponse((r) => r.request().method() === 'POST' && r.url().endsWith('/v1/models'));
+    await page.click('#train-btn');
+    const response = await answered;
+    const sent = response.request().postDataJSON();
+    assert(JSON.stringify(sent.member_seeds) === '["1-2","3"]' && !('synthetic_seeds' in sent),
+      `the request's seeds: ${JSON.stringify(sent)}`);
+    const jobId = String((await response.json()).job.id);
+    await page.waitForFunction((id) => {
+      const box = document.getElementById('train-job');
+      return box.dataset.job === id && ['succeeded', 'failed'].includes(box.dataset.state);
+    }, jobId, { timeout: TRAIN_TIMEOUT_MS, polling: 250 });
+    // One labelled scan is left (one was deleted above), fewer than the two folds: the job
+    // fails and the page shows why.
+    const jobState = await page.$eval('#train-job', (e) => e.dataset.state);
+    assert(jobState === 'failed', `the job of members on one labelled scan ${jobState}`);
+    await lastError('member_seeds: each member.s generated scenes train only');
+    await page.fill('#train-seeds', '1-2');
+    return `bad JSON named on the page; positive_weight 0 refused by the server (422); member seeds sent, job #${jobId} ${jobState}`;
   });
 
   await check('a read-only token hides the editing controls', async () => {

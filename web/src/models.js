@@ -37,8 +37,8 @@ export function initModelsTab(api, onActivated) {
         m.active ? el('span', { class: 'badge admin' }, 'active')
           : el('button', { type: 'button', class: 'needs-admin activate-btn', onclick: () => activate(m) },
             'Activate'),
-        el('span', { class: 'muted' }, `${m.classifier} · ${m.source} · ${m.num_features} features · ` +
-          fmtTime(m.created_at))),
+        el('span', { class: 'muted' }, `${m.classifier}${m.num_members > 1 ? ` × ${m.num_members} members` : ''} · ` +
+          `${m.source} · ${m.num_features} features · ${fmtTime(m.created_at)}`)),
       el('details', { open: m.active }, el('summary', {}, 'Table II'), renderTable2(m.metrics)));
   }
 
@@ -86,7 +86,9 @@ export function initModelsTab(api, onActivated) {
     const folds = document.getElementById('train-folds').value;
     const l2 = document.getElementById('train-l2').value;
     if (name) body.name = name;
-    if (seeds) body.synthetic_seeds = seeds;
+    const ranges = seeds.split(',').map((r) => r.trim()).filter((r) => r);
+    if (ranges.length === 1) body.synthetic_seeds = ranges[0];
+    if (ranges.length > 1) body.member_seeds = ranges;
     if (folds) body.folds = Number(folds);
     if (l2 !== '') body.l2 = Number(l2);
     const options = parseOptions(document.getElementById('train-options').value);
@@ -96,8 +98,11 @@ export function initModelsTab(api, onActivated) {
     if (document.getElementById('train-use-map').checked && state.map) body.maps = [state.map];
     if (document.getElementById('train-prior-scored').checked) body.prior = 'scored';
     if (document.getElementById('train-activate').checked) body.activate = true;
-    if (!body.synthetic_seeds && !body.maps) {
+    if (!body.synthetic_seeds && !body.member_seeds && !body.maps) {
       return showError(new Error('give synthetic seeds or tick "This map\'s labels"'), 'training');
+    }
+    if (body.member_seeds && !body.maps) {
+      return showError(new Error('one member per seed range trains on this map\'s labels too: tick "This map\'s labels"'), 'training');
     }
     const button = document.getElementById('train-btn');
     button.disabled = true;
@@ -149,6 +154,7 @@ async function follow(api, job) {
     bar.value = j.progress;
     text.textContent = `job #${j.id} ${j.state} · ${Math.round(j.progress * 100)}% · ${j.message || ''}`;
     seen.add(j.state);
+    box.dataset.job = String(j.id);
     box.dataset.state = j.state;
     box.dataset.progress = String(j.progress);
     box.dataset.seen = [...seen].join(',');

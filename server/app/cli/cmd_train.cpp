@@ -120,6 +120,8 @@ Status AppendMemberRows(const std::vector<std::filesystem::path>& folders, int m
   return AppendLabelledRows(*rows, std::move(*extra), TrainOnlyGroupOfMember(member));
 }
 
+/// The model file of rows, classifier and pipeline, without the classifier parameters and offsets
+/// (RecordTrainedMembers sets them).
 ModelFile DescribeModel(const LabelledRows& rows, const Classifier& classifier,
                         const PipelineConfig& config) {
   ModelFile model;
@@ -130,7 +132,6 @@ ModelFile DescribeModel(const LabelledRows& rows, const Classifier& classifier,
   model.training.scenes = rows.scene_names;
   model.training.segments = rows.truth.size();
   model.training.created_at = CurrentUtcTimestamp();
-  model.parameters = classifier.parameters();
   model.pipeline = PipelineRecord(config);
   return model;
 }
@@ -247,13 +248,8 @@ int RunTrain(const Args& args) {
                               descriptor, *options, *prior);
   if (!members.ok()) return Failure("train", members.status());
   ModelFile model = DescribeModel(*rows, members->classifiers.front(), config);
-  if (members->classifiers.size() >= 2) {
-    for (const Classifier& member : members->classifiers) {
-      model.members.push_back(member.parameters());
-    }
-  }
+  RecordTrainedMembers(*members, &model);
   model.metrics = metrics;
-  model.log_odds_offsets = members->offsets;
   if (*prior == PriorSource::kScoredRows && train_folders.empty()) {
     std::fprintf(stderr, "--prior scored without --also-train: every row is scored, no shift\n");
   }

@@ -126,6 +126,11 @@ TEST(ModelPostSchema, Values) {
   EXPECT_TRUE(FailsWith(Check(schema, Edited(base, "/l2", -0.1)), "l2: must be >= 0, got -0.1"));
   EXPECT_TRUE(FailsWith(Check(schema, Edited(base, "/synthetic_seeds", "a-b")),
                         "synthetic_seeds: does not match pattern"));
+  EXPECT_TRUE(Passes(Check(schema, Edited(base, "/member_seeds", {"1-60", "61-120"}))));
+  EXPECT_TRUE(FailsWith(Check(schema, Edited(base, "/member_seeds", {"1-60"})),
+                        "member_seeds: expected at least 2 items, got 1"));
+  EXPECT_TRUE(FailsWith(Check(schema, Edited(base, "/member_seeds", {"1", "x"})),
+                        "member_seeds[1]: does not match pattern"));
   EXPECT_TRUE(FailsWith(Check(schema, Edited(base, "/activate", "yes")),
                         "activate: expected boolean, got string"));
   EXPECT_TRUE(FailsWith(Check(schema, Edited(base, "/maps/0", "bad name")),

@@ -115,6 +115,7 @@ inline json ModelExample() {
           {"created_at", "2026-12-12T01:05:00Z"},
           {"active", true},
           {"num_features", 19},
+          {"num_members", 1},
           {"metrics", Table2Example()},
           {"source", "trained"}};
 }

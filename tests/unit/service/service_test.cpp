@@ -231,17 +231,17 @@ store::JobRecord WaitForJob(const AffmapService& service, int64_t id) {
   return {};
 }
 
-TEST_F(ServiceTest, GeneratedScenesTrainButTableTwoScoresTheLabelledScans) {
-  auto service = Open();
-  ASSERT_TRUE(service);
-  for (UploadRequest& upload : SceneUploads(7, "site")) {
-    ASSERT_TRUE(service->Upload(std::move(upload)).ok());
+/// Uploads scene 7's views to map and labels a third of each scan's segments (graspable, and
+/// liftable every other one); the number labelled, 0 after a failure.
+size_t UploadAndLabelAThird(AffmapService& service, const std::string& map) {
+  for (UploadRequest& upload : SceneUploads(7, map)) {
+    if (!service.Upload(std::move(upload)).ok()) return 0;
   }
   int64_t total = 0;
   SegmentFilter all;
   all.limit = 100000;
-  auto segments = service->Segments("site", all, &total);
-  ASSERT_TRUE(segments.ok());
+  auto segments = service.Segments(map, all, &total);
+  if (!segments.ok()) return 0;
   store::LabelRecord labels;
   labels.labels[kGraspable] = true;
   labels.by = "tester";
@@ -251,21 +251,43 @@ TEST_F(ServiceTest, GeneratedScenesTrainButTableTwoScoresTheLabelledScans) {
   for (const SegmentSummary& segment : *segments) {
     if (segment.index_in_scan % 3 != 0) continue;  // a third of each scan's segments
     labels.labels[kLiftable] = segment.index_in_scan % 2 == 0;
-    ASSERT_TRUE(service->PutLabels("site", segment.id, labels, false).ok());
+    if (!service.PutLabels(map, segment.id, labels, false).ok()) return 0;
     scans.insert(segment.scan_id);
     ++labelled;
   }
-  ASSERT_EQ(scans.size(), 2u);
+  return scans.size() == 2 ? labelled : 0;
+}
 
+/// A request to train on the labelled segments of map "site", two folds.
+TrainRequest SiteLabelsRequest() {
   TrainRequest request;
   request.maps = {"site"};
   request.use_labelled = true;
-  request.synthetic_seeds = std::make_pair(uint64_t{1}, uint64_t{1});
   request.folds = 2;
-  auto job_id = service->StartTraining(request);
-  ASSERT_TRUE(job_id.ok()) << job_id.status().ToString();
-  const store::JobRecord job = WaitForJob(*service, *job_id);
-  ASSERT_EQ(job.state, "succeeded") << job.error_json;
+  return request;
+}
+
+/// Starts a training job and waits for its end; a record in state "refused", the status as its
+/// message, when it does not start.
+store::JobRecord TrainToTheEnd(AffmapService& service, const TrainRequest& request) {
+  auto job_id = service.StartTraining(request);
+  if (job_id.ok()) return WaitForJob(service, *job_id);
+  store::JobRecord refused;
+  refused.state = "refused";
+  refused.message = job_id.status().ToString();
+  return refused;
+}
+
+TEST_F(ServiceTest, GeneratedScenesTrainButTableTwoScoresTheLabelledScans) {
+  auto service = Open();
+  ASSERT_TRUE(service);
+  const size_t labelled = UploadAndLabelAThird(*service, "site");
+  ASSERT_GT(labelled, 0u);
+
+  TrainRequest request = SiteLabelsRequest();
+  request.synthetic_seeds = std::make_pair(uint64_t{1}, uint64_t{1});
+  const store::JobRecord job = TrainToTheEnd(*service, request);
+  ASSERT_EQ(job.state, "succeeded") << job.message << job.error_json;
   const auto result = nlohmann::json::parse(job.result_json);
   // Two labelled scans make the two folds; the generated scene's segments train them only.
   EXPECT_EQ(result["table2"]["segments"].get<size_t>(), labelled);
@@ -284,10 +306,8 @@ TEST_F(ServiceTest, GeneratedScenesTrainButTableTwoScoresTheLabelledScans) {
   // "prior": "scored" shifts to the labelled scans' frequencies: every labelled segment is
   // graspable, against about a fifth of the generated scene's.
   request.prior = PriorSource::kScoredRows;
-  auto shifted_id = service->StartTraining(request);
-  ASSERT_TRUE(shifted_id.ok()) << shifted_id.status().ToString();
-  const store::JobRecord shifted = WaitForJob(*service, *shifted_id);
-  ASSERT_EQ(shifted.state, "succeeded") << shifted.error_json;
+  const store::JobRecord shifted = TrainToTheEnd(*service, request);
+  ASSERT_EQ(shifted.state, "succeeded") << shifted.message << shifted.error_json;
   EXPECT_GT(offsets_of(nlohmann::json::parse(shifted.result_json))[kGraspable], 0.3);
   request.options = {{"balance_classes", true}};
   EXPECT_EQ(service->StartTraining(request).status().code(), ErrorCode::kInvalidValue);
@@ -296,12 +316,45 @@ TEST_F(ServiceTest, GeneratedScenesTrainButTableTwoScoresTheLabelledScans) {
 
   // With three folds the two scans are too few: the generated scene's views are scored too.
   request.folds = 3;
-  auto mixed_id = service->StartTraining(request);
-  ASSERT_TRUE(mixed_id.ok());
-  const store::JobRecord mixed = WaitForJob(*service, *mixed_id);
-  ASSERT_EQ(mixed.state, "succeeded") << mixed.error_json;
+  const store::JobRecord mixed = TrainToTheEnd(*service, request);
+  ASSERT_EQ(mixed.state, "succeeded") << mixed.message << mixed.error_json;
   const auto mixed_result = nlohmann::json::parse(mixed.result_json);
   EXPECT_GT(mixed_result["table2"]["segments"].get<size_t>(), labelled);
+}
+
+// member_seeds: one member per seed range, each trained on the labelled scans and its own
+// generated scene; with fewer scans than folds the job fails, naming the field.
+TEST_F(ServiceTest, MemberSeedsTrainAModelOfMembers) {
+  auto service = Open();
+  ASSERT_TRUE(service);
+  const size_t labelled = UploadAndLabelAThird(*service, "site");
+  ASSERT_GT(labelled, 0u);
+  TrainRequest request = SiteLabelsRequest();
+  request.member_seeds = {{1, 1}, {2, 2}};
+  const store::JobRecord job = TrainToTheEnd(*service, request);
+  ASSERT_EQ(job.state, "succeeded") << job.message << job.error_json;
+  const auto result = nlohmann::json::parse(job.result_json);
+  EXPECT_EQ(result["table2"]["segments"].get<size_t>(), labelled);
+  auto record = service->GetModel(result["model_id"].get<int64_t>());
+  ASSERT_TRUE(record.ok());
+  auto file = ParseModelFile(record->model_json);
+  ASSERT_TRUE(file.ok()) << file.status().ToString();
+  ASSERT_EQ(file->members.size(), 2u);
+  EXPECT_NE(file->members[0], file->members[1]);  // each its own scene
+  EXPECT_EQ(file->parameters, file->members[0]);
+  ASSERT_EQ(file->training.scenes.size(), 3u);  // the scans, then each member's scene
+  EXPECT_EQ(file->training.scenes[0], std::to_string(labelled) + " labelled segments");
+  auto activated = service->ActivateModel(record->id);  // both members load and score
+  ASSERT_TRUE(activated.ok()) << activated.status().ToString();
+  EXPECT_GT(*activated, labelled);
+
+  request.folds = 3;
+  const store::JobRecord few_scans = TrainToTheEnd(*service, request);
+  EXPECT_EQ(few_scans.state, "failed");
+  EXPECT_NE(few_scans.message.find("member_seeds: each member's generated scenes train only"),
+            std::string::npos)
+      << few_scans.message;
+  EXPECT_NE(few_scans.message.find("(2 scans, 3 folds)"), std::string::npos) << few_scans.message;
 }
 
 TEST_F(ServiceTest, BadUploadsAreRefusedWithTheirCauseAndStoreNothing) {
