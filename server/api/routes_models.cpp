@@ -14,6 +14,8 @@ namespace {
 
 /// The most seeds one range of a training request generates scenes for.
 constexpr uint64_t kMaxSeedsPerRange = 200;
+/// The most seeds of every range together that one training request generates scenes for.
+constexpr uint64_t kMaxSeedsPerRequest = 400;
 /// The most members a model of members trained by the server has.
 constexpr size_t kMaxMembers = 8;
 
@@ -48,11 +50,13 @@ Result<std::vector<std::pair<uint64_t, uint64_t>>> MemberSeeds(const nlohmann::j
     return Status(ErrorCode::kInvalidValue,
                   "member_seeds needs 'maps': every member trains on their labelled segments");
   }
+  // The schema refuses these counts first (400); this guards other callers.
   if (texts.size() < 2 || texts.size() > kMaxMembers) {
     return Status(ErrorCode::kInvalidValue,
                   "member_seeds must hold 2 to " + std::to_string(kMaxMembers) + " seed ranges");
   }
   std::vector<std::pair<uint64_t, uint64_t>> ranges;
+  uint64_t total_seeds = 0;
   for (const auto& text : texts) {
     auto range = SeedRange(text.get<std::string>(), "member_seeds");
     if (!range.ok()) return range.status();
@@ -64,6 +68,12 @@ Result<std::vector<std::pair<uint64_t, uint64_t>>> MemberSeeds(const nlohmann::j
       }
     }
     ranges.push_back(*range);
+    total_seeds += range->second - range->first + 1;
+  }
+  if (total_seeds > kMaxSeedsPerRequest) {
+    return Status(ErrorCode::kInvalidValue, "member_seeds: " + std::to_string(total_seeds) +
+                                                " seeds in all, at most " +
+                                                std::to_string(kMaxSeedsPerRequest));
   }
   return ranges;
 }

@@ -59,6 +59,10 @@ Result<TrainedMembers> TrainMembers(const Eigen::MatrixXf& features,
                                     const std::vector<Eigen::Index>& candidate_rows,
                                     int num_members, const affmap_plugin_descriptor* descriptor,
                                     const nlohmann::json& options, PriorSource prior) {
+  if (num_members < 1) {
+    return Status(ErrorCode::kInvalidArgument,
+                  std::to_string(num_members) + " members: at least one is needed");
+  }
   TrainedMembers trained;
   for (int member = 0; member < num_members; ++member) {
     const std::string name = num_members > 1 ? "member " + std::to_string(member) + ": " : "";

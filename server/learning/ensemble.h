@@ -34,7 +34,7 @@ struct TrainedMembers {
 /// Trains num_members (>= 1) fresh classifiers of descriptor with options, each on the rows of
 /// candidate_rows (indices into features, targets and group_of_row) that MemberTrainsOn allows.
 /// With two or more members, one without train-only rows of its own is an error naming it, and
-/// so is a member's failed training.
+/// so is a member's failed training; fewer than one member is an error.
 Result<TrainedMembers> TrainMembers(const Eigen::MatrixXf& features,
                                     const std::vector<LabelTruth>& targets,
                                     const std::vector<int>& group_of_row,
@@ -42,7 +42,8 @@ Result<TrainedMembers> TrainMembers(const Eigen::MatrixXf& features,
                                     int num_members, const affmap_plugin_descriptor* descriptor,
                                     const nlohmann::json& options, PriorSource prior);
 
-/// Records trained members in model: the first's parameters, every member's when there are two
+/// Records trained members (at least one, as TrainMembers makes them) in model: the first's
+/// parameters, every member's when there are two
 /// or more (a format_version 2 file), and their offsets.
 void RecordTrainedMembers(const TrainedMembers& trained, ModelFile* model);
 

@@ -27,7 +27,9 @@ namespace affmap {
 
 struct LabelledRows;
 struct ModelFile;
+namespace internal {
 struct TrainingRows;
+}
 
 /// One scan upload: the cloud file's bytes and the meta JSON of the API.
 struct UploadRequest {
@@ -206,16 +208,19 @@ class AffmapService {
   /// num_scans labelled scans number at least the folds, scored otherwise), and each member's of
   /// member_seeds as its own train-only rows (an error with fewer scans than folds).
   Status AppendGeneratedScenes(store::JobRecord& job, const TrainRequest& request, int num_scans,
-                               TrainingRows* rows);
+                               internal::TrainingRows* rows);
   /// The labelled rows of the scenes generated from seeds (first, last) in folder, which is
-  /// removed afterwards.
-  Result<LabelledRows> GeneratedSceneRows(std::pair<uint64_t, uint64_t> seeds,
-                                          const RobotProfile& profile,
-                                          const std::filesystem::path& folder) const;
+  /// removed afterwards. The job's progress goes from progress_start ("generating <what>") to
+  /// half way to progress_end ("segmenting <what>").
+  Result<LabelledRows> GeneratedSceneRows(store::JobRecord& job,
+                                          std::pair<uint64_t, uint64_t> seeds,
+                                          const std::filesystem::path& folder,
+                                          const std::string& what, double progress_start,
+                                          double progress_end);
   /// Cross-validates (when the scored groups number at least the folds) and trains the request's
   /// classifier, or its members, on rows: the model file, Table II in its metrics.
   Result<ModelFile> TrainModelFile(store::JobRecord& job, const TrainRequest& request,
-                                   const TrainingRows& rows);
+                                   const internal::TrainingRows& rows);
   void UpdateJob(store::JobRecord& job, const std::string& state, double progress,
                  const std::string& message);
 

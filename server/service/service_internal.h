@@ -10,6 +10,15 @@
 
 namespace affmap::internal {
 
+/// Feature rows with their truth and cross-validation groups, from any source, for a training
+/// job; sources names each source for the model file.
+struct TrainingRows {
+  std::vector<std::vector<float>> features;
+  std::vector<LabelTruth> truth;
+  std::vector<int> group;  ///< per row: a scan's or a scene's group, negative: train only
+  std::vector<std::string> sources;
+};
+
 /// A map's live state from its stored rows: read model and objects; the octree from its
 /// snapshot (scans after octree_last_scan_id still to replay); no merger yet.
 Result<std::shared_ptr<MapState>> LoadMapState(const store::Store& store,

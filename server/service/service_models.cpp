@@ -23,16 +23,9 @@
 #include "synth/generator.h"
 
 namespace affmap {
-
-/// Feature rows with their truth and groups, from any source.
-struct TrainingRows {
-  std::vector<std::vector<float>> features;
-  std::vector<LabelTruth> truth;
-  std::vector<int> group;
-  std::vector<std::string> sources;
-};
-
 namespace {
+
+using internal::TrainingRows;
 
 Eigen::MatrixXf ToMatrix(const std::vector<std::vector<float>>& rows, size_t cols) {
   Eigen::MatrixXf m(rows.size(), cols);
@@ -60,11 +53,16 @@ int AppendLabelledScans(const std::vector<store::SegmentRecord>& labelled, size_
   return static_cast<int>(group_of_scan.size());
 }
 
-/// Appends generated scenes' rows to rows: all in train_only_group when given, else each in its
-/// scene's group after the first group_offset groups.
-void AppendSceneRows(const LabelledRows& scene_rows, std::optional<int> train_only_group,
-                     int group_offset, TrainingRows* rows) {
-  const auto cols = static_cast<size_t>(scene_rows.features.cols());
+/// Appends generated scenes' rows of cols features to rows: all in train_only_group when given,
+/// else each in its scene's group after the first group_offset groups. An error when their
+/// width is not cols.
+Status AppendSceneRows(const LabelledRows& scene_rows, size_t cols,
+                       std::optional<int> train_only_group, int group_offset, TrainingRows* rows) {
+  if (static_cast<size_t>(scene_rows.features.cols()) != cols) {
+    return Status(ErrorCode::kInternal, "generated scenes of " +
+                                            std::to_string(scene_rows.features.cols()) +
+                                            " features, not " + std::to_string(cols));
+  }
   for (Eigen::Index r = 0; r < scene_rows.features.rows(); ++r) {
     std::vector<float> row(cols);
     for (size_t c = 0; c < cols; ++c) row[c] = scene_rows.features(r, static_cast<Eigen::Index>(c));
@@ -75,6 +73,30 @@ void AppendSceneRows(const LabelledRows& scene_rows, std::optional<int> train_on
   }
   rows->sources.push_back(std::to_string(scene_rows.truth.size()) + " segments of " +
                           std::to_string(scene_rows.scene_names.size()) + " generated scenes");
+  return Status::Ok();
+}
+
+/// A folder removed (with what it holds) when this goes out of scope.
+struct RemovedOnExit {
+  std::filesystem::path folder;
+  ~RemovedOnExit() {
+    std::error_code ignored;
+    std::filesystem::remove_all(folder, ignored);
+  }
+};
+
+/// "first-last", or "first" for one seed.
+std::string SeedRangeText(std::pair<uint64_t, uint64_t> seeds) {
+  return seeds.first == seeds.second
+             ? std::to_string(seeds.first)
+             : std::to_string(seeds.first) + "-" + std::to_string(seeds.second);
+}
+
+/// The seed ranges as their texts.
+std::vector<std::string> SeedRangeTexts(const std::vector<std::pair<uint64_t, uint64_t>>& ranges) {
+  std::vector<std::string> texts;
+  for (const auto& range : ranges) texts.push_back(SeedRangeText(range));
+  return texts;
 }
 
 /// Ok when the classifier plugin accepts options; its refusal otherwise. Only the plugin knows
@@ -143,6 +165,11 @@ Result<int64_t> AffmapService::StartTraining(TrainRequest request) {
   job.message = "waiting for the training worker";
   job.params_json = nlohmann::json{{"name", request.name},
                                    {"maps", request.maps},
+                                   {"synthetic_seeds",
+                                    request.synthetic_seeds
+                                        ? nlohmann::json(SeedRangeText(*request.synthetic_seeds))
+                                        : nlohmann::json(nullptr)},
+                                   {"member_seeds", SeedRangeTexts(request.member_seeds)},
                                    {"folds", request.folds},
                                    {"options", request.options},
                                    {"classifier", request.classifier},
@@ -224,17 +251,19 @@ void AffmapService::RunTraining(int64_t job_id, TrainRequest request) {
 
 Status AffmapService::AppendGeneratedScenes(store::JobRecord& job, const TrainRequest& request,
                                             int num_scans, TrainingRows* rows) {
-  const auto folder = std::filesystem::path(config_.data_dir) / "jobs" / std::to_string(job.id);
-  const RobotProfile profile = runtime_->Active()->model.file().robot_profile;
+  const auto job_folder = std::filesystem::path(config_.data_dir) / "jobs" / std::to_string(job.id);
+  const RemovedOnExit removed_on_exit{job_folder};
+  const size_t cols = FeatureNames().size();
   if (request.synthetic_seeds) {
-    UpdateJob(job, "running", 0.1, "generating and segmenting scenes");
-    auto scene_rows = GeneratedSceneRows(*request.synthetic_seeds, profile, folder);
+    auto scene_rows = GeneratedSceneRows(job, *request.synthetic_seeds, job_folder / "scenes",
+                                         "scenes", 0.1, 0.5);
     if (!scene_rows.ok()) return scene_rows.status();
     // With enough labelled scans to cross-validate, the generated scenes train every fold and
     // Table II scores the site's own scans; otherwise the scenes are scored too.
     const bool train_only = num_scans >= request.folds;
-    AppendSceneRows(*scene_rows, train_only ? std::optional<int>(kTrainOnlyGroup) : std::nullopt,
-                    num_scans, rows);
+    return AppendSceneRows(*scene_rows, cols,
+                           train_only ? std::optional<int>(kTrainOnlyGroup) : std::nullopt,
+                           num_scans, rows);
   }
   if (!request.member_seeds.empty() && num_scans < request.folds) {
     return Status(ErrorCode::kInvalidValue,
@@ -245,35 +274,47 @@ Status AffmapService::AppendGeneratedScenes(store::JobRecord& job, const TrainRe
   }
   const int num_members = static_cast<int>(request.member_seeds.size());
   for (int member = 0; member < num_members; ++member) {
-    UpdateJob(job, "running", 0.1 + 0.5 * member / num_members,
-              "generating and segmenting the scenes of member " + std::to_string(member + 1) +
-                  " of " + std::to_string(num_members));
-    auto scene_rows = GeneratedSceneRows(request.member_seeds[member], profile, folder);
+    const auto& seeds = request.member_seeds[member];
+    const std::string what = "scenes " + SeedRangeText(seeds) + " (member " +
+                             std::to_string(member + 1) + " of " + std::to_string(num_members) +
+                             ")";
+    auto scene_rows = GeneratedSceneRows(
+        job, seeds, job_folder / ("member_" + std::to_string(member)), what,
+        0.1 + 0.5 * member / num_members, 0.1 + 0.5 * (member + 1) / num_members);
     if (!scene_rows.ok()) return scene_rows.status();
-    AppendSceneRows(*scene_rows, TrainOnlyGroupOfMember(member), num_scans, rows);
+    if (Status added =
+            AppendSceneRows(*scene_rows, cols, TrainOnlyGroupOfMember(member), num_scans, rows);
+        !added.ok()) {
+      return added;
+    }
   }
   return Status::Ok();
 }
 
-Result<LabelledRows> AffmapService::GeneratedSceneRows(std::pair<uint64_t, uint64_t> seeds,
-                                                       const RobotProfile& profile,
-                                                       const std::filesystem::path& folder) const {
+Result<LabelledRows> AffmapService::GeneratedSceneRows(store::JobRecord& job,
+                                                       std::pair<uint64_t, uint64_t> seeds,
+                                                       const std::filesystem::path& folder,
+                                                       const std::string& what,
+                                                       double progress_start, double progress_end) {
   synth::SynthOptions synth;
   synth.out_dir = folder;
   synth.first_seed = seeds.first;
   synth.last_seed = seeds.second;
-  synth.profile = profile;
+  synth.profile = runtime_->Active()->model.file().robot_profile;
+  std::error_code ignored;
+  std::filesystem::remove_all(folder, ignored);  // nothing left from an earlier run
   Result<LabelledRows> scene_rows = [&]() -> Result<LabelledRows> {
     std::ostringstream progress;
+    UpdateJob(job, "running", progress_start, "generating " + what);
     if (Status generated = synth::GenerateScenes(synth, progress); !generated.ok()) {
       return generated;
     }
     auto folders = FindSceneFolders({folder});
     if (!folders.ok()) return folders.status();
+    UpdateJob(job, "running", (progress_start + progress_end) / 2, "segmenting " + what);
     return BuildLabelledRows(*folders, runtime_->extractor(), runtime_->options().pipeline,
                              progress);
   }();
-  std::error_code ignored;
   std::filesystem::remove_all(folder, ignored);
   return scene_rows;
 }

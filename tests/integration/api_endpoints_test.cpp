@@ -422,6 +422,7 @@ TEST_F(ApiTest, ModelsListAndDetail) {
   EXPECT_TRUE(active_found);
   json detail = GetJson("/v1/models/" + models["active"].dump(), "model_detail.schema.json");
   EXPECT_EQ(detail["feature_names"].size(), detail["num_features"].get<size_t>());
+  EXPECT_EQ(detail["num_members"], 1);  // the embedded model is one classifier
   EXPECT_TRUE(IsError(client_->Get("/v1/models/99999999"), 404, "not_found"));
   json scan =
       GetJson("/v1/maps/lab/scans/" + std::to_string(scan_a_), "common.schema.json#/$defs/Scan");

@@ -5,6 +5,7 @@
 #include <atomic>
 #include <chrono>
 #include <map>
+#include <set>
 #include <thread>
 
 #include "http_util.h"
@@ -156,6 +157,39 @@ TEST(ModelPipelineTest, AServerUnderAnotherGroupingNamesTheDifference) {
   EXPECT_NE(process.StderrText().find("was trained under another pipeline: " + line),
             std::string::npos)
       << process.StderrText();
+}
+
+// member_seeds over HTTP: two labelled scans, one member per seed range; the model lists as two
+// members and its detail validates.
+TEST_F(ModelsTest, TrainsAModelOfMembersFromSeedRanges) {
+  UploadBoxScene("members");
+  const json segments = UploadBoxScene("members");  // a second scan of the same scene
+  json labels = {{"labels",
+                  {{"pushable_forward", true},
+                   {"pushable_backward", false},
+                   {"pushable_left", true},
+                   {"pushable_right", false},
+                   {"liftable", false},
+                   {"graspable", true}}},
+                 {"apply_to", "segment"}};
+  std::set<int64_t> scans;
+  for (const auto& segment : segments["segments"]) {
+    const std::string path = "/v1/maps/members/segments/" + segment["id"].dump() + "/labels";
+    ASSERT_TRUE(IsJson(client_->Put(path.c_str(), labels.dump(), "application/json"), 200,
+                       "labels_updated.schema.json"));
+    scans.insert(segment["scan"].get<int64_t>());
+  }
+  ASSERT_EQ(scans.size(), 2u);
+  auto post = PostModel(R"({"name": "two members", "maps": ["members"],
+                            "member_seeds": ["1", "2"], "folds": 2})");
+  ASSERT_TRUE(IsJson(post, 202, "job_accepted.schema.json"));
+  const json done = WaitForJob(BodyJson(post)["job"]["id"]);
+  ASSERT_EQ(done["state"], "succeeded") << done.dump();
+  const json detail =
+      BodyJson(client_->Get(("/v1/models/" + done["result"]["model_id"].dump()).c_str()));
+  EXPECT_TRUE(MatchesSchema(detail, "model_detail.schema.json")) << detail.dump();
+  EXPECT_EQ(detail["num_members"], 2);
+  EXPECT_EQ(detail["metrics"]["segments"], segments["segments"].size());  // the scans scored
 }
 
 TEST_F(ModelsTest, TrainActivateRescore) {

@@ -339,6 +339,8 @@ TEST_F(ServiceTest, MemberSeedsTrainAModelOfMembers) {
   ASSERT_TRUE(record.ok());
   auto file = ParseModelFile(record->model_json);
   ASSERT_TRUE(file.ok()) << file.status().ToString();
+  const auto job_folder = std::filesystem::path(config_.data_dir) / "jobs" / std::to_string(job.id);
+  EXPECT_FALSE(std::filesystem::exists(job_folder)) << "the generated scenes were left behind";
   ASSERT_EQ(file->members.size(), 2u);
   EXPECT_NE(file->members[0], file->members[1]);  // each its own scene
   EXPECT_EQ(file->parameters, file->members[0]);
