@@ -244,9 +244,11 @@ void AffmapService::RunTraining(int64_t job_id, TrainRequest request) {
   job.result_json = nlohmann::json{{"model_id", *model_id}, {"table2", table2}}.dump();
   const bool unshifted =
       request.prior == PriorSource::kScoredRows && file->log_odds_offsets == LogOddsOffsets{};
-  UpdateJob(job, "succeeded", 1.0,
-            "trained on " + std::to_string(rows.truth.size()) + " segments" +
-                (unshifted ? "; prior \"scored\": every row was scored, no shift" : ""));
+  UpdateJob(
+      job, "succeeded", 1.0,
+      "trained on " + std::to_string(rows.truth.size()) + " segments" +
+          (file->members.empty() ? "" : ", " + std::to_string(file->members.size()) + " members") +
+          (unshifted ? "; prior \"scored\": every row was scored, no shift" : ""));
 }
 
 Status AffmapService::AppendGeneratedScenes(store::JobRecord& job, const TrainRequest& request,

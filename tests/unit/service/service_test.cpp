@@ -339,6 +339,8 @@ TEST_F(ServiceTest, MemberSeedsTrainAModelOfMembers) {
   ASSERT_TRUE(record.ok());
   auto file = ParseModelFile(record->model_json);
   ASSERT_TRUE(file.ok()) << file.status().ToString();
+  EXPECT_EQ(job.message,
+            "trained on " + std::to_string(file->training.segments) + " segments, 2 members");
   const auto job_folder = std::filesystem::path(config_.data_dir) / "jobs" / std::to_string(job.id);
   EXPECT_FALSE(std::filesystem::exists(job_folder)) << "the generated scenes were left behind";
   ASSERT_EQ(file->members.size(), 2u);
