@@ -50,7 +50,8 @@ Result<std::vector<std::pair<uint64_t, uint64_t>>> MemberSeeds(const nlohmann::j
     return Status(ErrorCode::kInvalidValue,
                   "member_seeds needs 'maps': every member trains on their labelled segments");
   }
-  // The schema refuses these counts first (400); this guards other callers.
+  // The request schema refuses these counts first (400); kept so that this function alone
+  // never accepts them.
   if (texts.size() < 2 || texts.size() > kMaxMembers) {
     return Status(ErrorCode::kInvalidValue,
                   "member_seeds must hold 2 to " + std::to_string(kMaxMembers) + " seed ranges");

@@ -139,6 +139,11 @@ void AffmapService::LogPipelineDifferences(const std::string& what, const ModelF
 
 Result<int64_t> AffmapService::StartTraining(TrainRequest request) {
   if (draining_) return Status(ErrorCode::kUnavailable, "the server is shutting down");
+  if (request.synthetic_seeds && !request.member_seeds.empty()) {
+    return Status(ErrorCode::kInvalidValue,
+                  "give synthetic_seeds (one model) or member_seeds (one member per range), "
+                  "not both");
+  }
   for (const std::string& map : request.maps) {
     if (auto state = MapOrError(map); !state.ok()) return state.status();
   }
@@ -313,7 +318,7 @@ Result<LabelledRows> AffmapService::GeneratedSceneRows(store::JobRecord& job,
     }
     auto folders = FindSceneFolders({folder});
     if (!folders.ok()) return folders.status();
-    UpdateJob(job, "running", (progress_start + progress_end) / 2, "segmenting " + what);
+    UpdateJob(job, "running", (progress_start + progress_end) / 2, "segmenting generated " + what);
     return BuildLabelledRows(*folders, runtime_->extractor(), runtime_->options().pipeline,
                              progress);
   }();

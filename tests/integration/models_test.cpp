@@ -99,7 +99,10 @@ TEST_F(ModelsTest, BadTrainingRequests) {
       {R"({"member_seeds": ["1", "2"]})", "member_seeds needs 'maps'"},
       {R"({"maps": ["m"], "member_seeds": ["1-3", "3-4"]})", "range 3-4 overlaps another"},
       {R"({"maps": ["m"], "member_seeds": ["1", "2"], "synthetic_seeds": "3"})", "not both"},
-      {R"({"maps": ["m"], "member_seeds": ["1", "0-2"]})", "member_seeds must be 'first-last'"}};
+      {R"({"maps": ["m"], "member_seeds": ["1", "0-2"]})", "member_seeds must be 'first-last'"},
+      {R"({"maps": ["m"], "member_seeds": ["1-201", "202"]})", "at most 200 seeds"},
+      {R"({"maps": ["m"], "member_seeds": ["1-200", "201-400", "401"]})",
+       "member_seeds: 401 seeds in all, at most 400"}};
   for (const auto& [body, message] : refused_members) {
     auto refused = PostModel(body);
     ASSERT_TRUE(refused);

@@ -134,6 +134,12 @@ TEST(EnsembleTest, AMemberWithoutTrainOnlyRowsOfItsOwnIsNamed) {
                            DefaultClassifierDescriptor(), nlohmann::json::object(),
                            PriorSource::kTrainingRows)
                   .ok());
+  EXPECT_EQ(TrainMembers(data.features, data.targets, groups, AllRows(20), 0,
+                         DefaultClassifierDescriptor(), nlohmann::json::object(),
+                         PriorSource::kTrainingRows)
+                .status()
+                .message(),
+            "0 members: at least one is needed");
 }
 
 TEST(EnsembleTest, CrossValidationWithMembersIsTheMeanOfEachMembersOwnRun) {

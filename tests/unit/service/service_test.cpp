@@ -352,6 +352,9 @@ TEST_F(ServiceTest, MemberSeedsTrainAModelOfMembers) {
   ASSERT_TRUE(activated.ok()) << activated.status().ToString();
   EXPECT_GT(*activated, labelled);
 
+  request.synthetic_seeds = std::make_pair(uint64_t{3}, uint64_t{3});
+  EXPECT_EQ(service->StartTraining(request).status().code(), ErrorCode::kInvalidValue);
+  request.synthetic_seeds.reset();
   request.folds = 3;
   const store::JobRecord few_scans = TrainToTheEnd(*service, request);
   EXPECT_EQ(few_scans.state, "failed");
