@@ -341,6 +341,9 @@ TEST_F(ServiceTest, MemberSeedsTrainAModelOfMembers) {
   ASSERT_TRUE(file.ok()) << file.status().ToString();
   EXPECT_EQ(job.message,
             "trained on " + std::to_string(file->training.segments) + " segments, 2 members");
+  const auto params = nlohmann::json::parse(job.params_json);  // what the job was asked
+  EXPECT_EQ(params["member_seeds"], nlohmann::json({"1", "2"}));
+  EXPECT_TRUE(params["synthetic_seeds"].is_null());
   const auto job_folder = std::filesystem::path(config_.data_dir) / "jobs" / std::to_string(job.id);
   EXPECT_FALSE(std::filesystem::exists(job_folder)) << "the generated scenes were left behind";
   ASSERT_EQ(file->members.size(), 2u);
