@@ -16,8 +16,6 @@ namespace {
 constexpr uint64_t kMaxSeedsPerRange = 200;
 /// The most seeds of every range together that one training request generates scenes for.
 constexpr uint64_t kMaxSeedsPerRequest = 400;
-/// The most members a model of members trained by the server has.
-constexpr size_t kMaxMembers = 8;
 
 /// "first-last" or "n" as a seed range; errors name the request's key.
 Result<std::pair<uint64_t, uint64_t>> SeedRange(const std::string& text, const std::string& key) {
@@ -37,24 +35,14 @@ Result<std::pair<uint64_t, uint64_t>> SeedRange(const std::string& text, const s
   return std::make_pair(a, b);
 }
 
-/// The members' seed ranges of "member_seeds": 2 to kMaxMembers disjoint ranges, and only with
-/// "maps" (the members share the labelled segments) and without "synthetic_seeds".
+/// The members' seed ranges of "member_seeds" (2 to 8 of them, as the request schema checks):
+/// disjoint, and only with "maps" (the members share the labelled segments). The service refuses
+/// them with "synthetic_seeds".
 Result<std::vector<std::pair<uint64_t, uint64_t>>> MemberSeeds(const nlohmann::json& body) {
   const auto& texts = body["member_seeds"];
-  if (body.contains("synthetic_seeds")) {
-    return Status(ErrorCode::kInvalidValue,
-                  "give 'synthetic_seeds' (one model) or 'member_seeds' (one member per range), "
-                  "not both");
-  }
   if (!body.contains("maps")) {
     return Status(ErrorCode::kInvalidValue,
                   "member_seeds needs 'maps': every member trains on their labelled segments");
-  }
-  // The request schema refuses these counts first (400); kept so that this function alone
-  // never accepts them.
-  if (texts.size() < 2 || texts.size() > kMaxMembers) {
-    return Status(ErrorCode::kInvalidValue,
-                  "member_seeds must hold 2 to " + std::to_string(kMaxMembers) + " seed ranges");
   }
   std::vector<std::pair<uint64_t, uint64_t>> ranges;
   uint64_t total_seeds = 0;

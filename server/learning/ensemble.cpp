@@ -1,5 +1,6 @@
 #include "learning/ensemble.h"
 
+#include <numeric>
 #include <string>
 
 namespace affmap {
@@ -84,6 +85,17 @@ Result<TrainedMembers> TrainMembers(const Eigen::MatrixXf& features,
     trained.classifiers.push_back(std::move(classifier).value());
   }
   return trained;
+}
+
+Result<TrainedMembers> TrainMembersOnEveryRow(const Eigen::MatrixXf& features,
+                                              const std::vector<LabelTruth>& targets,
+                                              const std::vector<int>& group_of_row, int num_members,
+                                              const affmap_plugin_descriptor* descriptor,
+                                              const nlohmann::json& options, PriorSource prior) {
+  std::vector<Eigen::Index> every_row(static_cast<size_t>(features.rows()));
+  std::iota(every_row.begin(), every_row.end(), Eigen::Index{0});
+  return TrainMembers(features, targets, group_of_row, every_row, num_members, descriptor, options,
+                      prior);
 }
 
 void RecordTrainedMembers(const TrainedMembers& trained, ModelFile* model) {

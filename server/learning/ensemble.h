@@ -42,6 +42,13 @@ Result<TrainedMembers> TrainMembers(const Eigen::MatrixXf& features,
                                     int num_members, const affmap_plugin_descriptor* descriptor,
                                     const nlohmann::json& options, PriorSource prior);
 
+/// TrainMembers over every row of features, in order.
+Result<TrainedMembers> TrainMembersOnEveryRow(const Eigen::MatrixXf& features,
+                                              const std::vector<LabelTruth>& targets,
+                                              const std::vector<int>& group_of_row, int num_members,
+                                              const affmap_plugin_descriptor* descriptor,
+                                              const nlohmann::json& options, PriorSource prior);
+
 /// Records trained members (at least one, as TrainMembers makes them) in model: the first's
 /// parameters, every member's when there are two
 /// or more (a format_version 2 file), and their offsets.

@@ -5,7 +5,6 @@
 #include <cstdio>
 #include <filesystem>
 #include <map>
-#include <numeric>
 #include <optional>
 #include <set>
 #include <sstream>
@@ -344,10 +343,8 @@ Result<ModelFile> AffmapService::TrainModelFile(store::JobRecord& job, const Tra
     file.metrics = {{"cross_validation", Table2ToJson(cv->table)}, {"folds", request.folds}};
   }
   UpdateJob(job, "running", 0.85, "training the final model");
-  std::vector<Eigen::Index> all_rows(rows.truth.size());
-  std::iota(all_rows.begin(), all_rows.end(), Eigen::Index{0});
-  auto trained = TrainMembers(features, rows.truth, rows.group, all_rows, num_members, descriptor,
-                              request.options, request.prior);
+  auto trained = TrainMembersOnEveryRow(features, rows.truth, rows.group, num_members, descriptor,
+                                        request.options, request.prior);
   if (!trained.ok()) return trained.status();
   RecordTrainedMembers(*trained, &file);
   file.classifier_name = trained->classifiers.front().name();

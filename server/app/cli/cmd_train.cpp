@@ -7,7 +7,6 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
-#include <numeric>
 #include <optional>
 #include <set>
 
@@ -242,10 +241,8 @@ int RunTrain(const Args& args) {
     }
   }
   std::printf("%s\n", FormatSegmentationQuality(rows->segmentation).c_str());
-  std::vector<Eigen::Index> all_rows(rows->truth.size());
-  std::iota(all_rows.begin(), all_rows.end(), Eigen::Index{0});
-  auto members = TrainMembers(rows->features, rows->truth, rows->group, all_rows, num_members,
-                              descriptor, *options, *prior);
+  auto members = TrainMembersOnEveryRow(rows->features, rows->truth, rows->group, num_members,
+                                        descriptor, *options, *prior);
   if (!members.ok()) return Failure("train", members.status());
   ModelFile model = DescribeModel(*rows, members->classifiers.front(), config);
   RecordTrainedMembers(*members, &model);
