@@ -54,6 +54,10 @@ bool MemberTrainsOn(int group, int member, int num_members) {
   return group == TrainOnlyGroupOfMember(member);
 }
 
+std::string MemberName(int member, int num_members) {
+  return "member " + std::to_string(member + 1) + " of " + std::to_string(num_members);
+}
+
 Result<TrainedMembers> TrainMembers(const Eigen::MatrixXf& features,
                                     const std::vector<LabelTruth>& targets,
                                     const std::vector<int>& group_of_row,
@@ -66,7 +70,7 @@ Result<TrainedMembers> TrainMembers(const Eigen::MatrixXf& features,
   }
   TrainedMembers trained;
   for (int member = 0; member < num_members; ++member) {
-    const std::string name = num_members > 1 ? "member " + std::to_string(member) + ": " : "";
+    const std::string name = num_members > 1 ? MemberName(member, num_members) + ": " : "";
     bool has_own_rows = false;
     const std::vector<Eigen::Index> rows =
         MemberRows(group_of_row, candidate_rows, member, num_members, &has_own_rows);

@@ -5,6 +5,7 @@
 
 #include <Eigen/Core>
 #include <nlohmann/json.hpp>
+#include <string>
 #include <vector>
 
 #include "core/labels.h"
@@ -20,6 +21,10 @@ namespace affmap {
 /// negative group is train-only; member 0's, -1, is the group every train-only row of a single
 /// model gets (kTrainOnlyGroup).
 constexpr int TrainOnlyGroupOfMember(int member) { return -1 - member; }
+
+/// How messages name member `member` (0, 1, ...) of num_members: "member 2 of 3", counting from
+/// one as the server's progress does.
+std::string MemberName(int member, int num_members);
 
 /// Whether member `member` of num_members trains on a row of this group: every scored row
 /// (group >= 0); with one member every train-only row, else only those of its own group.

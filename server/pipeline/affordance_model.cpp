@@ -24,7 +24,8 @@ Result<std::vector<Classifier>> LoadClassifiers(const ModelFile& model,
     Status loaded = classifier->Load(ensemble ? model.members[member] : model.parameters);
     if (!loaded.ok() && !ensemble) return loaded;
     if (!loaded.ok()) {
-      return Status(loaded.code(), "member " + std::to_string(member) + ": " + loaded.message());
+      return Status(loaded.code(), MemberName(static_cast<int>(member), static_cast<int>(count)) +
+                                       ": " + loaded.message());
     }
     classifiers.push_back(std::move(classifier).value());
   }

@@ -281,9 +281,8 @@ Status AffmapService::AppendGeneratedScenes(store::JobRecord& job, const TrainRe
   const int num_members = static_cast<int>(request.member_seeds.size());
   for (int member = 0; member < num_members; ++member) {
     const auto& seeds = request.member_seeds[member];
-    const std::string what = "scenes " + SeedRangeText(seeds) + " (member " +
-                             std::to_string(member + 1) + " of " + std::to_string(num_members) +
-                             ")";
+    const std::string what =
+        "scenes " + SeedRangeText(seeds) + " (" + MemberName(member, num_members) + ")";
     auto scene_rows = GeneratedSceneRows(
         job, seeds, job_folder / ("member_" + std::to_string(member)), what,
         0.1 + 0.5 * member / num_members, 0.1 + 0.5 * (member + 1) / num_members);

@@ -489,11 +489,16 @@ async function runChecks(context, url, api, scene) {
     await page.fill('#train-seeds', '1-2');
     await page.fill('#train-folds', '2');
     await page.fill('#train-options', '{"positive_weight": 0.9}');
+    // The prior of the labels needs the map's labels: without them the box is off.
+    await page.uncheck('#train-use-map');
+    assert(await page.isDisabled('#train-prior-scored'), 'the prior box is enabled without map labels');
+    await page.check('#train-use-map');
     await page.check('#train-prior-scored');
     const posted = page.waitForRequest((r) => r.method() === 'POST' && r.url().endsWith('/v1/models'));
     await page.click('#train-btn');
     const sent = (await posted).postDataJSON();
-    assert(sent.prior === 'scored', `the request's prior is ${sent.prior}`);
+    assert(sent.prior === 'scored' && JSON.stringify(sent.maps) === '["office"]',
+      `the request's prior is ${sent.prior}, its maps ${JSON.stringify(sent.maps)}`);
     await page.waitForSelector('#train-job:not([hidden]) #train-progress', { timeout: TIMEOUT_MS });
     await page.waitForFunction(() => ['succeeded', 'failed'].includes(document.getElementById('train-job').dataset.state),
       null, { timeout: TRAIN_TIMEOUT_MS, polling: 250 });
@@ -510,9 +515,11 @@ async function runChecks(context, url, api, scene) {
     const detail = await api('GET', `/v1/models/${trainedId}`);
     assert(detail.training_options?.positive_weight === 0.9,
       `the options were not trained with: ${JSON.stringify(detail.training_options)}`);
-    // No map labels: the generated scenes are the scored rows, so there is nothing to shift.
-    assert(JSON.stringify(detail.log_odds_offsets) === '[0,0,0,0,0,0]',
-      `offsets: ${JSON.stringify(detail.log_odds_offsets)}`);
+    // The map's two labelled scans are the scored rows and the generated scenes only train:
+    // the prior moves to the scans' label frequencies.
+    const offsets = detail.log_odds_offsets;
+    assert(offsets.length === 6 && offsets.every(Number.isFinite) && offsets.some((x) => x !== 0),
+      `offsets: ${JSON.stringify(offsets)}`);
     await page.waitForSelector(`.model-card[data-id="${trainedId}"]`);
     await page.waitForFunction(() => document.querySelectorAll('#compare-view .compare-table tr.label-row').length === 6);
     await shot(page, 'models.png');

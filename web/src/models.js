@@ -77,6 +77,16 @@ export function initModelsTab(api, onActivated) {
   selA.addEventListener('change', renderCompare);
   selB.addEventListener('change', renderCompare);
 
+  // The prior of the labels is that of the map's labelled scans: without them there is none.
+  const useMap = document.getElementById('train-use-map');
+  const priorScored = document.getElementById('train-prior-scored');
+  function syncPriorBox() {
+    priorScored.disabled = !useMap.checked;
+    if (priorScored.disabled) priorScored.checked = false;
+  }
+  useMap.addEventListener('change', syncPriorBox);
+  syncPriorBox();
+
   document.getElementById('train-form').addEventListener('submit', async (e) => {
     e.preventDefault();
     if (!can('admin')) return;
@@ -95,8 +105,8 @@ export function initModelsTab(api, onActivated) {
     if (options instanceof Error) return showError(options, 'training');
     if (options) body.options = options;
     body.classifier = document.getElementById('train-classifier').value;
-    if (document.getElementById('train-use-map').checked && state.map) body.maps = [state.map];
-    if (document.getElementById('train-prior-scored').checked) body.prior = 'scored';
+    if (useMap.checked && state.map) body.maps = [state.map];
+    if (priorScored.checked) body.prior = 'scored';
     if (document.getElementById('train-activate').checked) body.activate = true;
     if (!body.synthetic_seeds && !body.member_seeds && !body.maps) {
       return showError(new Error('give synthetic seeds or tick "This map\'s labels"'), 'training');

@@ -129,7 +129,7 @@ TEST(EnsembleTest, AMemberWithoutTrainOnlyRowsOfItsOwnIsNamed) {
   auto members = TrainMembers(data.features, data.targets, groups, AllRows(20), 2,
                               DefaultClassifierDescriptor(), nlohmann::json::object(),
                               PriorSource::kTrainingRows);
-  EXPECT_EQ(members.status().message(), "member 1: no train-only rows of its own");
+  EXPECT_EQ(members.status().message(), "member 2 of 2: no train-only rows of its own");
   EXPECT_TRUE(TrainMembers(data.features, data.targets, groups, AllRows(20), 1,
                            DefaultClassifierDescriptor(), nlohmann::json::object(),
                            PriorSource::kTrainingRows)
@@ -193,7 +193,7 @@ TEST(EnsembleTest, AModelFileOfMembersPredictsTheirShiftedMeanAndNamesABrokenMem
   EXPECT_EQ(*predicted, *expected);
   file.members[1] = {{"model", "nothing"}};
   auto broken = AffordanceModel::Create(file, file.feature_names);
-  EXPECT_EQ(broken.status().message().rfind("member 1: ", 0), 0u) << broken.status().message();
+  EXPECT_EQ(broken.status().message().rfind("member 2 of 2: ", 0), 0u) << broken.status().message();
 }
 
 }  // namespace
