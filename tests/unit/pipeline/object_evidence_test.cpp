@@ -227,13 +227,12 @@ std::vector<Eigen::Vector3f> CylinderFront(const Eigen::Vector2f& centre, float 
 /// A grouping model that gives every nearby pair the same probability and links the pairs at
 /// link_threshold or more.
 GroupingModel UniformModel(float probability, float link_threshold) {
-  const auto columns = static_cast<Eigen::Index>(PairFeatureNames().size());
-  const Eigen::MatrixXf rows = Eigen::MatrixXf::Random(8, columns);
-  gbt::BoostOptions options;
-  options.num_trees = 1;
-  gbt::Model trees = gbt::TrainModel(rows, gbt::TargetMatrix::Constant(8, 1, 1), options);
+  gbt::Model trees;  // one label of one tree that is a single leaf adding nothing
+  trees.num_features = PairFeatureNames().size();
+  trees.labels.resize(1);
   trees.labels[0].base_score = std::log(probability / (1.0f - probability));
-  for (gbt::TreeNode& node : trees.labels[0].trees[0].nodes) node.value = 0.0f;
+  trees.labels[0].trees.resize(1);
+  trees.labels[0].trees[0].nodes.resize(1);
   GroupingModel model;
   std::string error;
   const auto file = GroupingModelToJson(trees, link_threshold, 0.25f, nlohmann::json::object());
