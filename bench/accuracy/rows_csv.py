@@ -11,17 +11,37 @@
       hypothesis; counts the segments outside their true object's largest hypothesis and their
       label errors, and the Table II of the mean log-odds over each true object's segments of a
       view (an oracle of the grouping) and over each hypothesis.
+  rows_csv.py pooled A.csv QUANTILE WEIGHT
+      each push label's log-odds z of a row pulled down towards a low quantile q of its
+      hypothesis' (the rows sharing the features above): (1 - WEIGHT) z + WEIGHT min(q, z), with
+      q the QUANTILE (0 = the least, 0.5 = the median) of the hypothesis' log-odds; lift and grasp
+      unchanged. Prints the Table II before and after.
+  rows_csv.py shifted A.csv OFFSET
+      OFFSET added to every push label's log-odds (a constant shift of their threshold); prints
+      the Table II before and after.
+  rows_csv.py rules A.csv
+      how often the four push rules (the rule_ columns) agree with the labels over the
+      (segment, direction) pairs of the segments of neither floor nor wall role.
+  rows_csv.py hits A.csv SCENES
+      per class of movable object (from the scene.json files under the folder SCENES) and bucket
+      of foreign_log_hits_<dir> (0, 1-4, 5-19, 20 or more cells), over (segment, direction)
+      pairs: how often the push is blocked by the labels, and the wrong answers of the p_
+      columns on each side.
 
-Standard library only (csv, math).
+Standard library only (csv, json, math, os).
 """
 import collections
 import csv
+import json
 import math
+import os
 import sys
 
 LABELS = ["pushable_forward", "pushable_backward", "pushable_left", "pushable_right",
           "liftable", "graspable"]
 HYPOTHESIS_COLUMNS = ["object_log_segments", "footprint_long", "footprint_short"]
+PUSH_DIRECTIONS = {"pushable_forward": "front", "pushable_backward": "back",
+                   "pushable_left": "left", "pushable_right": "right"}
 
 
 def logit(p):
@@ -94,9 +114,88 @@ def mean_over_groups(rows, group_of_row):
     return lambda i, label: means[i][label]
 
 
+def hypothesis(row):
+    """The object hypothesis of a row: its view and the hypothesis-level features it shares."""
+    return (row["scene"], row["view"]) + tuple(row[c] for c in HYPOTHESIS_COLUMNS)
+
+
+def pooled(path, quantile, weight):
+    rows = read_rows(path)
+    members = collections.defaultdict(list)
+    for i, row in enumerate(rows):
+        members[hypothesis(row)].append(i)
+    z = [{label: logit(float(row["p_" + label])) for label in LABELS} for row in rows]
+    pulled = [dict(values) for values in z]
+    for indices in members.values():
+        for label in PUSH_DIRECTIONS:
+            ordered = sorted(z[i][label] for i in indices)
+            low = ordered[int(quantile * (len(ordered) - 1))]
+            for i in indices:
+                pulled[i][label] = (1 - weight) * z[i][label] + weight * min(low, z[i][label])
+    print("before:")
+    print_table2(table2(rows, lambda i, label: z[i][label]))
+    print(f"pooled (quantile {quantile}, weight {weight}):")
+    print_table2(table2(rows, lambda i, label: pulled[i][label]))
+
+
+def shifted(path, offset):
+    rows = read_rows(path)
+    z = [{label: logit(float(row["p_" + label])) for label in LABELS} for row in rows]
+    moved = lambda i, label: z[i][label] + (offset if label in PUSH_DIRECTIONS else 0.0)
+    print("before:")
+    print_table2(table2(rows, lambda i, label: z[i][label]))
+    print(f"push log-odds shifted by {offset}:")
+    print_table2(table2(rows, moved))
+
+
+def rules(path):
+    agree = pairs = 0
+    for row in read_rows(path):
+        if row["role_floor"] == "1" or row["role_wall"] == "1":
+            continue
+        for label in PUSH_DIRECTIONS:
+            pairs += 1
+            agree += row["rule_" + label] == row["truth_" + label]
+    print(f"the push rules agree with the labels on {agree} of {pairs} pairs "
+          f"({100.0 * agree / max(pairs, 1):.1f} %)")
+
+
+def object_classes(scenes_dir):
+    """(scene folder name, object id) -> class, from every scene.json under scenes_dir."""
+    classes = {}
+    for scene in sorted(os.listdir(scenes_dir)):
+        path = os.path.join(scenes_dir, scene, "scene.json")
+        if os.path.exists(path):
+            with open(path) as f:
+                for obj in json.load(f)["objects"]:
+                    classes[(scene, str(obj["id"]))] = obj["class"]
+    return classes
+
+
+def hits(path, scenes_dir):
+    classes = object_classes(scenes_dir)
+    # (class, bucket) -> [blocked, blocked but predicted free, free, free but predicted blocked]
+    counts = collections.defaultdict(lambda: [0, 0, 0, 0])
+    for row in read_rows(path):
+        object_class = classes.get((row["scene"], row["object"]), "?")
+        if object_class in ("floor", "wall", "?"):
+            continue
+        for label, direction in PUSH_DIRECTIONS.items():
+            cells = math.expm1(float(row["foreign_log_hits_" + direction]))
+            bucket = "0" if cells < 0.5 else "1-4" if cells < 4.5 else "5-19" if cells < 19.5 else "20+"
+            free = row["truth_" + label] == "1"
+            predicted_free = float(row["p_" + label]) > 0.5
+            entry = counts[(object_class, bucket)]
+            entry[2 if free else 0] += 1
+            entry[3 if free else 1] += free != predicted_free
+    print(f"{'class':8s} {'hits':5s} {'pairs':>6s} {'blocked':>8s} {'free wrong':>11s} {'blocked wrong':>14s}")
+    for (object_class, bucket), (blocked, blocked_wrong, free, free_wrong) in sorted(counts.items()):
+        print(f"{object_class:8s} {bucket:5s} {blocked + free:6d} {blocked / (blocked + free):8.2f} "
+              f"{free_wrong:5d} of {free:4d} {blocked_wrong:6d} of {blocked:5d}")
+
+
 def pieces(path):
     rows = read_rows(path)
-    hypothesis = lambda row: (row["scene"], row["view"]) + tuple(row[c] for c in HYPOTHESIS_COLUMNS)
     true_object = lambda row: (row["scene"], row["view"], row["object"])
     spread = collections.defaultdict(collections.Counter)
     for row in rows:
@@ -127,6 +226,14 @@ def main():
         average(sys.argv[2:])
     elif len(sys.argv) == 3 and sys.argv[1] == "pieces":
         pieces(sys.argv[2])
+    elif len(sys.argv) == 5 and sys.argv[1] == "pooled":
+        pooled(sys.argv[2], float(sys.argv[3]), float(sys.argv[4]))
+    elif len(sys.argv) == 4 and sys.argv[1] == "shifted":
+        shifted(sys.argv[2], float(sys.argv[3]))
+    elif len(sys.argv) == 3 and sys.argv[1] == "rules":
+        rules(sys.argv[2])
+    elif len(sys.argv) == 4 and sys.argv[1] == "hits":
+        hits(sys.argv[2], sys.argv[3])
     else:
         sys.exit(__doc__)
 
