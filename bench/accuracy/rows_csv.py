@@ -14,7 +14,8 @@
   rows_csv.py pooled A.csv QUANTILE WEIGHT
       each push label's log-odds z of a row pulled down towards a low quantile q of its
       hypothesis' (the rows sharing the features above): (1 - WEIGHT) z + WEIGHT min(q, z), with
-      q the QUANTILE (0 = the least, 0.5 = the median) of the hypothesis' log-odds; lift and grasp
+      q the hypothesis' log-odds at rank QUANTILE x (rows - 1) from the least, rounded down
+      (0 = the least, 0.5 = the lower median); QUANTILE and WEIGHT in [0, 1]. Lift and grasp
       unchanged. Prints the Table II before and after.
   rows_csv.py shifted A.csv OFFSET
       OFFSET added to every push label's log-odds (a constant shift of their threshold); prints
@@ -120,6 +121,8 @@ def hypothesis(row):
 
 
 def pooled(path, quantile, weight):
+    if not (0 <= quantile <= 1 and 0 <= weight <= 1):
+        sys.exit(f"pooled: QUANTILE {quantile} and WEIGHT {weight} must both lie in [0, 1]")
     rows = read_rows(path)
     members = collections.defaultdict(list)
     for i, row in enumerate(rows):
@@ -172,26 +175,45 @@ def object_classes(scenes_dir):
     return classes
 
 
+HIT_BUCKETS = ["0", "1-4", "5-19", "20+"]
+
+
+def hit_bucket(cells):
+    """The HIT_BUCKETS entry of a count of cells."""
+    return HIT_BUCKETS[0 if cells < 0.5 else 1 if cells < 4.5 else 2 if cells < 19.5 else 3]
+
+
 def hits(path, scenes_dir):
     classes = object_classes(scenes_dir)
     # (class, bucket) -> [blocked, blocked but predicted free, free, free but predicted blocked]
     counts = collections.defaultdict(lambda: [0, 0, 0, 0])
-    for row in read_rows(path):
-        object_class = classes.get((row["scene"], row["object"]), "?")
-        if object_class in ("floor", "wall", "?"):
+    rows = read_rows(path)
+    unknown = 0
+    for row in rows:
+        object_class = classes.get((row["scene"], row["object"]))
+        if object_class is None:
+            unknown += 1
+            continue
+        if object_class in ("floor", "wall"):
             continue
         for label, direction in PUSH_DIRECTIONS.items():
-            cells = math.expm1(float(row["foreign_log_hits_" + direction]))
-            bucket = "0" if cells < 0.5 else "1-4" if cells < 4.5 else "5-19" if cells < 19.5 else "20+"
+            bucket = hit_bucket(math.expm1(float(row["foreign_log_hits_" + direction])))
             free = row["truth_" + label] == "1"
             predicted_free = float(row["p_" + label]) > 0.5
             entry = counts[(object_class, bucket)]
             entry[2 if free else 0] += 1
             entry[3 if free else 1] += free != predicted_free
-    print(f"{'class':8s} {'hits':5s} {'pairs':>6s} {'blocked':>8s} {'free wrong':>11s} {'blocked wrong':>14s}")
-    for (object_class, bucket), (blocked, blocked_wrong, free, free_wrong) in sorted(counts.items()):
+    if unknown == len(rows):
+        sys.exit(f"hits: no row's (scene, object) is in a scene.json under {scenes_dir}")
+    if unknown:
+        print(f"{unknown} of {len(rows)} rows left out: their object is in no scene.json there")
+    print(f"{'class':8s} {'hits':5s} {'pairs':>6s} {'blocked':>8s} {'free wrong':>13s} "
+          f"{'blocked wrong':>15s}")
+    order = lambda item: (item[0][0], HIT_BUCKETS.index(item[0][1]))
+    for (object_class, bucket), (blocked, blocked_wrong, free, free_wrong) in sorted(
+            counts.items(), key=order):
         print(f"{object_class:8s} {bucket:5s} {blocked + free:6d} {blocked / (blocked + free):8.2f} "
-              f"{free_wrong:5d} of {free:4d} {blocked_wrong:6d} of {blocked:5d}")
+              f"{free_wrong:5d} of {free:5d} {blocked_wrong:6d} of {blocked:5d}")
 
 
 def pieces(path):

@@ -20,6 +20,7 @@ struct FoldSetup {
   const nlohmann::json& options;
   PriorSource prior;
   int num_members;
+  int num_folds;
 };
 
 Status CheckSizes(const Eigen::MatrixXf& features, const std::vector<LabelTruth>& targets,
@@ -43,8 +44,9 @@ Status RunFold(const Eigen::MatrixXf& features, const std::vector<LabelTruth>& t
       TrainMembers(features, targets, group_of_row, train_rows, setup.num_members, setup.descriptor,
                    setup.options, setup.prior);
   if (!members.ok()) {
-    return Status(members.status().code(),
-                  "fold " + std::to_string(fold) + ": " + members.status().message());
+    return Status(members.status().code(), "fold " + std::to_string(fold + 1) + " of " +
+                                               std::to_string(setup.num_folds) + ": " +
+                                               members.status().message());
   }
   const Eigen::MatrixXf test_features = features(test_rows, Eigen::all);
   Result<std::vector<LabelProbabilities>> predicted =
@@ -84,7 +86,7 @@ Result<CrossValidationResult> CrossValidate(const Eigen::MatrixXf& features,
   CrossValidationResult result;
   result.fold_of_row = std::move(*folds);
   result.out_of_fold.assign(targets.size(), LabelProbabilities{});
-  const FoldSetup setup{classifier, options, prior, num_members};
+  const FoldSetup setup{classifier, options, prior, num_members, num_folds};
   for (int fold = 0; fold < num_folds; ++fold) {
     Status status = RunFold(features, targets, group_of_row, result.fold_of_row, fold, setup,
                             &result.out_of_fold);

@@ -22,8 +22,8 @@ namespace affmap {
 /// model gets (kTrainOnlyGroup).
 constexpr int TrainOnlyGroupOfMember(int member) { return -1 - member; }
 
-/// How messages name member `member` (0, 1, ...) of num_members: "member 2 of 3", counting from
-/// one as the server's progress does.
+/// How messages name member `member` (0, 1, ...) of num_members, counting from one: member 0 of
+/// 3 is "member 1 of 3".
 std::string MemberName(int member, int num_members);
 
 /// Whether member `member` of num_members trains on a row of this group: every scored row

@@ -47,7 +47,7 @@ classifiers=$(tr -d ' \n' <"$work/m.json" | grep -o '"model":"logistic_regressio
 grep -q '"scene_0903"' "$work/m.json" && grep -q '"scene_0904"' "$work/m.json" ||
   fail "members: the model does not list both folders' scenes"
 
-# Member 1 is used: a model of member 0 alone (the scored scenes and the first folder, the same
+# Member 2 is used: a model of member 1 alone (the scored scenes and the first folder, the same
 # options) predicts otherwise than the model of both.
 "$affmap" train --scenes "$work/scored" --also-train "$work/first" --out "$work/first.json" \
   --folds 0 >/dev/null 2>&1
@@ -59,5 +59,5 @@ grep -q '"pushable_forward"' "$work/p_m.json" || fail "predict with members wrot
 # The output without its timings, which differ from run to run.
 without_timings() { sed 's/"timings_ms":{[^}]*}//g' "$1"; }
 [ "$(without_timings "$work/p_m.json")" = "$(without_timings "$work/p_first.json")" ] &&
-  fail "members predict exactly as member 0 alone: member 1 unused"
+  fail "members predict exactly as member 1 alone: member 2 unused"
 echo "members: ok"

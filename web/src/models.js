@@ -106,7 +106,7 @@ export function initModelsTab(api, onActivated) {
     if (options) body.options = options;
     body.classifier = document.getElementById('train-classifier').value;
     if (useMap.checked && state.map) body.maps = [state.map];
-    if (priorScored.checked) body.prior = 'scored';
+    if (priorScored.checked && body.maps) body.prior = 'scored';
     if (document.getElementById('train-activate').checked) body.activate = true;
     if (!body.synthetic_seeds && !body.member_seeds && !body.maps) {
       return showError(new Error('give synthetic seeds or tick "This map\'s labels"'), 'training');

@@ -21,8 +21,8 @@ double LogOdds(double p) {
   return std::log(clamped / (1.0 - clamped));
 }
 
-/// 40 scored rows in 4 scenes (groups 0-3), 120 train-only rows of member 0 (group -1) with the
-/// true labels and 120 of member 1 (group -2) with every label flipped.
+/// 40 scored rows in 4 scenes (groups 0-3), 120 train-only rows of member index 0 (group -1) with
+/// the true labels and 120 of member index 1 (group -2) with every label flipped.
 struct TwoMembersData {
   testing::Dataset data = testing::MakeSeparableDataset(280, 17);
   std::vector<int> groups;
