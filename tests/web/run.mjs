@@ -492,6 +492,8 @@ async function runChecks(context, url, api, scene) {
     // The prior of the labels needs the map's labels: without them the box is off.
     await page.uncheck('#train-use-map');
     assert(await page.isDisabled('#train-prior-scored'), 'the prior box is enabled without map labels');
+    const dimmed = await page.$eval('#train-prior-scored', (e) => getComputedStyle(e.closest('label')).opacity);
+    assert(Number(dimmed) < 1, `the disabled prior box's label is not dimmed (opacity ${dimmed})`);
     await page.check('#train-use-map');
     await page.check('#train-prior-scored');
     const posted = page.waitForRequest((r) => r.method() === 'POST' && r.url().endsWith('/v1/models'));
