@@ -101,15 +101,34 @@ def average(arguments):
     print_table2(table2(tables[0], mean_log_odds))
 
 
-def mean_over_groups(rows, group_of_row):
-    """Each row's log-odds per label replaced by the mean over the rows of its group."""
+def log_odds_of_rows(rows):
+    """Per row, each label's log-odds from its p_ column."""
+    return [{label: logit(float(row["p_" + label])) for label in LABELS} for row in rows]
+
+
+def indices_by_group(rows, group_of_row):
+    """The row indices of each group, group_of_row(row) naming a row's group."""
     members = collections.defaultdict(list)
     for i, row in enumerate(rows):
         members[group_of_row(row)].append(i)
+    return members.values()
+
+
+def print_before_after(rows, before, title, after):
+    """Table II of before(i, label), then under title of after(i, label)."""
+    print("before:")
+    print_table2(table2(rows, before))
+    print(f"{title}:")
+    print_table2(table2(rows, after))
+
+
+def mean_over_groups(rows, group_of_row):
+    """Each row's log-odds per label replaced by the mean over the rows of its group."""
+    z = log_odds_of_rows(rows)
     means = [dict() for _ in rows]
-    for indices in members.values():
+    for indices in indices_by_group(rows, group_of_row):
         for label in LABELS:
-            m = sum(logit(float(rows[i]["p_" + label])) for i in indices) / len(indices)
+            m = sum(z[i][label] for i in indices) / len(indices)
             for i in indices:
                 means[i][label] = m
     return lambda i, label: means[i][label]
@@ -124,31 +143,25 @@ def pooled(path, quantile, weight):
     if not (0 <= quantile <= 1 and 0 <= weight <= 1):
         sys.exit(f"pooled: QUANTILE {quantile} and WEIGHT {weight} must both lie in [0, 1]")
     rows = read_rows(path)
-    members = collections.defaultdict(list)
-    for i, row in enumerate(rows):
-        members[hypothesis(row)].append(i)
-    z = [{label: logit(float(row["p_" + label])) for label in LABELS} for row in rows]
+    z = log_odds_of_rows(rows)
     pulled = [dict(values) for values in z]
-    for indices in members.values():
+    for indices in indices_by_group(rows, hypothesis):
         for label in PUSH_DIRECTIONS:
             ordered = sorted(z[i][label] for i in indices)
             low = ordered[int(quantile * (len(ordered) - 1))]
             for i in indices:
                 pulled[i][label] = (1 - weight) * z[i][label] + weight * min(low, z[i][label])
-    print("before:")
-    print_table2(table2(rows, lambda i, label: z[i][label]))
-    print(f"pooled (quantile {quantile}, weight {weight}):")
-    print_table2(table2(rows, lambda i, label: pulled[i][label]))
+    print_before_after(rows, lambda i, label: z[i][label],
+                       f"pooled (quantile {quantile}, weight {weight})",
+                       lambda i, label: pulled[i][label])
 
 
 def shifted(path, offset):
     rows = read_rows(path)
-    z = [{label: logit(float(row["p_" + label])) for label in LABELS} for row in rows]
+    z = log_odds_of_rows(rows)
     moved = lambda i, label: z[i][label] + (offset if label in PUSH_DIRECTIONS else 0.0)
-    print("before:")
-    print_table2(table2(rows, lambda i, label: z[i][label]))
-    print(f"push log-odds shifted by {offset}:")
-    print_table2(table2(rows, moved))
+    print_before_after(rows, lambda i, label: z[i][label], f"push log-odds shifted by {offset}",
+                       moved)
 
 
 def rules(path):

@@ -44,9 +44,8 @@ Status RunFold(const Eigen::MatrixXf& features, const std::vector<LabelTruth>& t
       TrainMembers(features, targets, group_of_row, train_rows, setup.num_members, setup.descriptor,
                    setup.options, setup.prior);
   if (!members.ok()) {
-    return Status(members.status().code(), "fold " + std::to_string(fold + 1) + " of " +
-                                               std::to_string(setup.num_folds) + ": " +
-                                               members.status().message());
+    return Status(members.status().code(),
+                  NumberedName("fold", fold, setup.num_folds) + ": " + members.status().message());
   }
   const Eigen::MatrixXf test_features = features(test_rows, Eigen::all);
   Result<std::vector<LabelProbabilities>> predicted =

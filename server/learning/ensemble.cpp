@@ -54,8 +54,12 @@ bool MemberTrainsOn(int group, int member, int num_members) {
   return group == TrainOnlyGroupOfMember(member);
 }
 
+std::string NumberedName(const std::string& noun, int index, int count) {
+  return noun + " " + std::to_string(index + 1) + " of " + std::to_string(count);
+}
+
 std::string MemberName(int member, int num_members) {
-  return "member " + std::to_string(member + 1) + " of " + std::to_string(num_members);
+  return NumberedName("member", member, num_members);
 }
 
 Result<TrainedMembers> TrainMembers(const Eigen::MatrixXf& features,

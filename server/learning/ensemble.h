@@ -22,8 +22,10 @@ namespace affmap {
 /// model gets (kTrainOnlyGroup).
 constexpr int TrainOnlyGroupOfMember(int member) { return -1 - member; }
 
-/// How messages name member `member` (0, 1, ...) of num_members, counting from one: member 0 of
-/// 3 is "member 1 of 3".
+/// How messages name item `index` (0, 1, ...) of `count` things called `noun`, counting from one:
+/// NumberedName("fold", 0, 4) is "fold 1 of 4".
+std::string NumberedName(const std::string& noun, int index, int count);
+/// NumberedName("member", member, num_members).
 std::string MemberName(int member, int num_members);
 
 /// Whether member `member` of num_members trains on a row of this group: every scored row
