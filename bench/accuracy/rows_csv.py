@@ -28,6 +28,11 @@
       of foreign_log_hits_<dir> (0, 1-4, 5-19, 20 or more cells), over (segment, direction)
       pairs: how often the push is blocked by the labels, and the wrong answers of the p_
       columns on each side.
+  rows_csv.py unseen A.csv
+      per push direction and fifth of prism_unseen_<dir> (the share of the cells the object's
+      prism sweeps into that lie behind what the sensor saw, or where it saw nothing), over the (segment, direction) pairs of the
+      segments of neither floor nor wall role: how often the labels let the push through, and
+      the pushes the p_ columns allow that the labels block.
 
 Standard library only (csv, json, math, os).
 """
@@ -229,6 +234,25 @@ def hits(path, scenes_dir):
               f"{free_wrong:5d} of {free:5d} {blocked_wrong:6d} of {blocked:5d}")
 
 
+def unseen(path):
+    # (direction, fifth) -> [pairs, free by the labels, allowed but blocked]
+    counts = collections.defaultdict(lambda: [0, 0, 0])
+    for row in read_rows(path):
+        if row["role_floor"] == "1" or row["role_wall"] == "1":
+            continue
+        for label, direction in PUSH_DIRECTIONS.items():
+            fifth = min(4, int(round(5 * float(row["prism_unseen_" + direction]), 6)))
+            free = row["truth_" + label] == "1"
+            entry = counts[(direction, fifth)]
+            entry[0] += 1
+            entry[1] += free
+            entry[2] += not free and float(row["p_" + label]) > 0.5
+    print(f"{'direction':9s} {'unseen':>8s} {'pairs':>6s} {'free':>5s} {'allowed, blocked':>17s}")
+    for (direction, fifth), (pairs, free, wrong) in sorted(counts.items()):
+        print(f"{direction:9s} {fifth / 5:4.1f}-{(fifth + 1) / 5:3.1f} {pairs:6d} "
+              f"{free / pairs:5.2f} {wrong:17d}")
+
+
 def pieces(path):
     rows = read_rows(path)
     true_object = lambda row: (row["scene"], row["view"], row["object"])
@@ -269,6 +293,8 @@ def main():
         rules(sys.argv[2])
     elif len(sys.argv) == 4 and sys.argv[1] == "hits":
         hits(sys.argv[2], sys.argv[3])
+    elif len(sys.argv) == 3 and sys.argv[1] == "unseen":
+        unseen(sys.argv[2])
     else:
         sys.exit(__doc__)
 

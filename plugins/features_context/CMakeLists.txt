@@ -8,7 +8,7 @@ configure_file(embedded_grouping_model.cpp.in
 
 affmap_add_plugin(features_context
                   SOURCES context_features.cpp object_hypotheses.cpp occupancy_grid.cpp segment_relations.cpp
-                          segment_pairs.cpp segment_outline.cpp grouping_model.cpp
+                          segment_pairs.cpp segment_outline.cpp grouping_model.cpp view_visibility.cpp
                           ${CMAKE_CURRENT_BINARY_DIR}/embedded_grouping_model.cpp
                   LIBS affmap_plugin_geometry nlohmann_json::nlohmann_json classifier_gbt
                   KIND features VERSION 1.0.0

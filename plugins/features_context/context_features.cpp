@@ -12,7 +12,9 @@
 // horizontal surface of a blocker at most 0.04 m over the moved points: a table top is a slab
 // whose edge meets a chair back under its visible surface), and prism_log_hits_<dir>,
 // prism_free_<dir> (the same push with the object taken as a solid prism: its outline from above,
-// from the floor when nothing supports it, up to its top) for front, left, back, right;
+// from the floor when nothing supports it, up to its top), prism_unseen_<dir> (the share of the
+// cells that prism sweeps into that lie behind what the sensor saw, or where it saw nothing) for
+// front, left, back, right;
 // foreign_log_hits_<dir> (push_log_hits without the blockers the learned grouping's pair model
 // takes for likely pieces of the object: probability 0.5 or more with one of its segments);
 // part_min_width, part_log_thin; and rule_<label>: the spec's six rules applied to this evidence
@@ -81,6 +83,7 @@ class ContextFeatures {
     for (const char* d : kDirectionNames) names_.push_back(std::string("slab_log_hits_") + d);
     for (const char* d : kDirectionNames) names_.push_back(std::string("prism_log_hits_") + d);
     for (const char* d : kDirectionNames) names_.push_back(std::string("prism_free_") + d);
+    for (const char* d : kDirectionNames) names_.push_back(std::string("prism_unseen_") + d);
     for (const char* d : kDirectionNames) names_.push_back(std::string("foreign_log_hits_") + d);
     names_.push_back("part_min_width");
     names_.push_back("part_log_thin");
@@ -124,6 +127,7 @@ class ContextFeatures {
     for (int d = 0; d < 4; ++d) values.push_back(std::log1p(static_cast<float>(o.slab_hits[d])));
     for (int d = 0; d < 4; ++d) values.push_back(std::log1p(static_cast<float>(o.prism_hits[d])));
     for (int d = 0; d < 4; ++d) values.push_back(o.prism_free_m[d]);
+    for (int d = 0; d < 4; ++d) values.push_back(o.prism_unseen[d]);
     for (int d = 0; d < 4; ++d) {
       values.push_back(std::log1p(static_cast<float>(o.foreign_push_hits[d])));
     }

@@ -9,6 +9,7 @@
 #include <map>
 #include <nlohmann/json.hpp>
 #include <numeric>
+#include <optional>
 #include <set>
 #include <span>
 #include <sstream>
@@ -21,6 +22,7 @@
 #include "segment_outline.h"
 #include "segment_pairs.h"
 #include "segment_relations.h"
+#include "view_visibility.h"
 
 namespace affmap::plugins {
 namespace {
@@ -168,6 +170,7 @@ class HypothesisBuilder {
   }
 
   ViewHypotheses Build() {
+    visibility_.emplace(view_, config_.threads);
     AssignRoles();
     CollectOutlines();
     GroupSegments();
@@ -724,7 +727,31 @@ class HypothesisBuilder {
       };
       ForEachColumnAhead(outline, d,
                          [&](int x, int y) { ForEachEntryInColumn(x, y, z_low, z_high, test); });
+      object.prism_unseen[d] = UnseenShareAhead(outline, d, z_low, z_high);
     }
+  }
+
+  /// The share of the cells in layers z_low .. z_high (above the ignored floor band) that the
+  /// outline sweeps into when pushed by the clearance in direction d that lie behind the nearest
+  /// return or have none near their ray; 0 when it sweeps into none.
+  float UnseenShareAhead(const std::vector<Eigen::Vector2f>& outline, int d, int z_low,
+                         int z_high) const {
+    const Eigen::Vector2f u(kDirections[d][0], kDirections[d][1]);
+    const float voxel_m = config_.voxel_m;
+    int swept = 0, unseen = 0;
+    ForEachColumnAhead(outline, d, [&](int x, int y) {
+      const Eigen::Vector2f centre = (Eigen::Vector2f(x, y).array() + 0.5f) * voxel_m;
+      const float travel_m = TravelToPoint(outline, centre, u, 0.f);
+      if (!(travel_m <= limits_.block_clearance_m)) return;  // beside, behind or beyond
+      for (int z = z_low; z <= z_high; ++z) {
+        if (InIgnoredBand(Eigen::Vector3i(x, y, z))) continue;
+        const Sight sight = visibility_->SightOf(
+            Eigen::Vector3f(centre.x(), centre.y(), (z + 0.5f) * voxel_m), voxel_m);
+        ++swept;
+        unseen += sight == Sight::kHidden || sight == Sight::kNoReturn;
+      }
+    });
+    return swept == 0 ? 0.f : static_cast<float>(unseen) / static_cast<float>(swept);
   }
 
   /// The bottom (metres) of object o taken as a solid prism: the floor when nothing supports it
@@ -793,6 +820,7 @@ class HypothesisBuilder {
   std::vector<SegmentVoxel> voxels_;
   OccupancyGrid grid_;
   const affmap_segmented_view& view_;  ///< outlives the builder (BuildHypotheses' argument)
+  std::optional<ViewVisibility> visibility_;  ///< what the sensor saw (Build sets it)
   int slab_layers_;  ///< the layers a slab of slab_thickness_m reaches over a cell
   ViewHypotheses out_;
   std::vector<std::set<int>> supporters_, load_;

@@ -94,6 +94,10 @@ struct ObjectHypothesis {
   std::array<int, 4> prism_hits{};  ///< front, left, back, right: blocker segments' cell entries
                                     ///< met by the object as a solid prism
   std::array<float, 4> prism_free_m{};   ///< that prism's free travel, or clearance + voxel
+  /// Share of the cells that prism sweeps into (above the floor band) that lie behind the
+  /// nearest return along their ray, or have no return near it (Sight::kHidden, kNoReturn). A
+  /// blocker may stand there unseen.
+  std::array<float, 4> prism_unseen{};
   float min_part_width_m = 1.f;          ///< thinnest reachable segment
   int thin_parts = 0;                    ///< reachable segments at most grip_max_width wide
   std::array<bool, 6> rule{};            ///< the spec's rules applied to this evidence

@@ -110,6 +110,30 @@ function makeApi(base) {
   };
 }
 
+/** Every segment of the map "office": all pages of its listing. */
+async function allSegments(api) {
+  const segments = [];
+  for (let offset = 0; ; offset += 1000) {
+    const listed = await api('GET', `/v1/maps/office/segments?limit=1000&offset=${offset}`);
+    segments.push(...listed.segments);
+    if (listed.segments.length < 1000) return segments;
+  }
+}
+
+/** Labels one segment (graspable only) of each scan of "office" that has no label; says so. */
+async function labelEveryScan(api) {
+  const byScan = new Map();
+  for (const s of await allSegments(api)) {
+    const seen = byScan.get(s.scan);
+    if (!seen || (!seen.labels && s.labels)) byScan.set(s.scan, s);
+  }
+  const unlabelled = [...byScan.values()].filter((s) => !s.labels);
+  const labels = { pushable_forward: false, pushable_backward: false, pushable_left: false,
+    pushable_right: false, liftable: false, graspable: true };
+  for (const s of unlabelled) await api('PUT', `/v1/maps/office/segments/${s.id}/labels`, 'admin', { labels });
+  return `${byScan.size - unlabelled.length} of ${byScan.size} scans labelled on the page`;
+}
+
 // ---------------------------------------------------------------- page helpers
 
 async function canvasStats(page, file) {
@@ -353,12 +377,7 @@ async function runChecks(context, url, api, scene) {
     await page.waitForFunction((b) => document.getElementById('label-editor').getAttribute('data-saved') !== b,
       before, { timeout: TIMEOUT_MS });
     await page.uncheck('#apply-object');
-    const all = new Map();
-    for (let offset = 0; ; offset += 1000) {
-      const page1 = await api('GET', `/v1/maps/office/segments?limit=1000&offset=${offset}`);
-      for (const s of page1.segments) all.set(s.id, s);
-      if (page1.segments.length < 1000) break;
-    }
+    const all = new Map((await allSegments(api)).map((s) => [s.id, s]));
     for (const id of object.members) {
       const s = all.get(id);
       assert(s && s.labels && s.labels.liftable && !s.labels.graspable, `member ${id} was not labelled`);
@@ -483,6 +502,10 @@ async function runChecks(context, url, api, scene) {
 
   let trainedId = null;
   await check('training shows progress and ends with a Table II', async () => {
+    // The prior moves only when every scan of the map is scored: the labels set above may all
+    // lie in one scan (the merged object need not span both), so each scan still without a
+    // label gets one here, through the API.
+    const labelledScans = await labelEveryScan(api);
     await page.click('.tabs button[data-tab="models"]');
     await page.waitForSelector('.model-card', { timeout: TIMEOUT_MS });
     await page.fill('#train-name', 'web test');
@@ -525,7 +548,7 @@ async function runChecks(context, url, api, scene) {
     await page.waitForSelector(`.model-card[data-id="${trainedId}"]`);
     await page.waitForFunction(() => document.querySelectorAll('#compare-view .compare-table tr.label-row').length === 6);
     await shot(page, 'models.png');
-    return `job states seen: ${job.seen}; model #${trainedId} trained with positive_weight 0.9`;
+    return `job states seen: ${job.seen}; model #${trainedId} trained with positive_weight 0.9; ${labelledScans}`;
   });
 
   await check('activating a model through the page', async () => {

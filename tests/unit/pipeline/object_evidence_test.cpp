@@ -144,6 +144,28 @@ TEST(ObjectEvidenceTest, LowerBoxesBehindAndBesideATallerOneBlockItsPushesAsASol
   }
 }
 
+TEST(ObjectEvidenceTest, TheSpaceBehindABoxIsUnseenAndTheSpaceBeforeItIsSeenFree) {
+  HandBuiltView scene = HeadView();
+  // A 0.5 m box 1 m ahead of the head, its top and front face seen, on a floor seen from 0.5 m
+  // to 2.5 m ahead around it. Every ray into the 0.10 m behind it meets the box first, but those
+  // into the top layer of cells (centred just over the box's top); the rays into the 0.10 m
+  // before it end on its front face.
+  scene.AddSegment(FacePoints({1.0f, -0.2f, 0.0f}, {1.4f, 0.2f, 0.5f}, Face::kTop));
+  scene.AddSegment(FacePoints({1.0f, -0.2f, 0.0f}, {1.4f, 0.2f, 0.5f}, Face::kFront));
+  std::vector<Eigen::Vector3f> floor;
+  for (const Eigen::Vector3f& p : FacePoints({0.5f, -1.f, 0.f}, {2.5f, 1.f, 0.f}, Face::kTop)) {
+    const bool under_box = p.x() >= 0.99f && p.x() <= 1.41f && std::abs(p.y()) <= 0.21f;
+    if (!under_box) floor.push_back(p);
+  }
+  scene.AddSegment(floor);
+  const affmap_segmented_view view = scene.Abi();
+  const ViewHypotheses h = RuleHypotheses(view);
+  ASSERT_EQ(h.segment_object[0], h.segment_object[1]);
+  const ObjectHypothesis& box = h.objects[h.segment_object[0]];
+  EXPECT_GT(box.prism_unseen[0], 0.8f) << "behind the box";
+  EXPECT_LT(box.prism_unseen[2], 0.05f) << "before it";
+}
+
 TEST(ObjectEvidenceTest, ASupportedObjectsPrismStartsAtItsLowestPointNotTheFloor) {
   HandBuiltView scene = HeadView();
   // A 0.40 m box on the floor, a smaller box (front and top seen) resting on it, and a 0.30 m
