@@ -30,9 +30,9 @@
       columns on each side.
   rows_csv.py unseen A.csv
       per push direction and fifth of prism_unseen_<dir> (the share of the cells the object's
-      prism sweeps into that lie behind what the sensor saw, or where it saw nothing), over the (segment, direction) pairs of the
-      segments of neither floor nor wall role: how often the labels let the push through, and
-      the pushes the p_ columns allow that the labels block.
+      prism sweeps into that lie behind what the sensor saw, or where it saw nothing), over the
+      (segment, direction) pairs of the segments of neither floor nor wall role: how often the
+      labels let the push through, and the pushes the p_ columns allow that the labels block.
 
 Standard library only (csv, json, math, os).
 """

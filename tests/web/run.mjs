@@ -502,9 +502,10 @@ async function runChecks(context, url, api, scene) {
 
   let trainedId = null;
   await check('training shows progress and ends with a Table II', async () => {
-    // The prior moves only when every scan of the map is scored: the labels set above may all
-    // lie in one scan (the merged object need not span both), so each scan still without a
-    // label gets one here, through the API.
+    // The generated scenes only train, and the prior can move, only when the map has as many
+    // labelled scans as folds (2): the labels set above may all lie in one scan (the merged
+    // object need not span both), so each scan still without a label gets one here, through
+    // the API.
     const labelledScans = await labelEveryScan(api);
     await page.click('.tabs button[data-tab="models"]');
     await page.waitForSelector('.model-card', { timeout: TIMEOUT_MS });
