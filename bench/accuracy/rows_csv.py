@@ -169,11 +169,14 @@ def shifted(path, offset):
                        moved)
 
 
+def movable_rows(path):
+    """The rows of the CSV at path whose segment has neither the floor's nor a wall's role."""
+    return [row for row in read_rows(path) if row["role_floor"] != "1" and row["role_wall"] != "1"]
+
+
 def rules(path):
     agree = pairs = 0
-    for row in read_rows(path):
-        if row["role_floor"] == "1" or row["role_wall"] == "1":
-            continue
+    for row in movable_rows(path):
         for label in PUSH_DIRECTIONS:
             pairs += 1
             agree += row["rule_" + label] == row["truth_" + label]
@@ -237,9 +240,7 @@ def hits(path, scenes_dir):
 def unseen(path):
     # (direction, fifth) -> [pairs, free by the labels, allowed but blocked]
     counts = collections.defaultdict(lambda: [0, 0, 0])
-    for row in read_rows(path):
-        if row["role_floor"] == "1" or row["role_wall"] == "1":
-            continue
+    for row in movable_rows(path):
         for label, direction in PUSH_DIRECTIONS.items():
             fifth = min(4, int(round(5 * float(row["prism_unseen_" + direction]), 6)))
             free = row["truth_" + label] == "1"

@@ -74,11 +74,13 @@ SegmentStats StatsOf(const affmap_segmented_view& view, size_t segment,
 
 }  // namespace
 
+Eigen::Vector3f SensorOriginBase(const affmap_segmented_view& view) {
+  if (view.sensor_origin_base == nullptr) return Eigen::Vector3f::Zero();
+  return {view.sensor_origin_base[0], view.sensor_origin_base[1], view.sensor_origin_base[2]};
+}
+
 std::vector<SegmentStats> ComputeSegmentStats(const affmap_segmented_view& view) {
-  Eigen::Vector3f sensor = Eigen::Vector3f::Zero();
-  if (view.sensor_origin_base != nullptr) {
-    sensor = {view.sensor_origin_base[0], view.sensor_origin_base[1], view.sensor_origin_base[2]};
-  }
+  const Eigen::Vector3f sensor = SensorOriginBase(view);
   std::vector<SegmentStats> stats(view.num_segments);
   for (size_t s = 0; s < view.num_segments; ++s) stats[s] = StatsOf(view, s, sensor);
   return stats;

@@ -39,6 +39,10 @@ struct SegmentStats {
 /// Points of segment s: view.segment_points[view.segment_offsets[s] .. [s+1]).
 Eigen::Vector3f SegmentPoint(const affmap_segmented_view& view, uint32_t index);
 
+/// The view's sensor origin in the base frame (metres); the base frame's origin when the view
+/// gives none.
+Eigen::Vector3f SensorOriginBase(const affmap_segmented_view& view);
+
 /// Statistics of every segment of the view.
 std::vector<SegmentStats> ComputeSegmentStats(const affmap_segmented_view& view);
 

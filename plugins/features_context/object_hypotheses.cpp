@@ -725,33 +725,40 @@ class HypothesisBuilder {
         ++object.prism_hits[d];
         object.prism_free_m[d] = std::min(object.prism_free_m[d], std::max(gap_m, 0.f));
       };
-      ForEachColumnAhead(outline, d,
-                         [&](int x, int y) { ForEachEntryInColumn(x, y, z_low, z_high, test); });
-      object.prism_unseen[d] = UnseenShareAhead(outline, d, z_low, z_high);
+      SweptCells swept;
+      ForEachColumnAhead(outline, d, [&](int x, int y) {
+        ForEachEntryInColumn(x, y, z_low, z_high, test);
+        CountUnseenInColumn(outline, u, x, y, z_low, z_high, swept);
+      });
+      object.prism_unseen[d] = swept.UnseenShare();
     }
   }
 
-  /// The share of the cells in layers z_low .. z_high (above the ignored floor band) that the
-  /// outline sweeps into when pushed by the clearance in direction d that lie behind the nearest
-  /// return or have none near their ray; 0 when it sweeps into none.
-  float UnseenShareAhead(const std::vector<Eigen::Vector2f>& outline, int d, int z_low,
-                         int z_high) const {
-    const Eigen::Vector2f u(kDirections[d][0], kDirections[d][1]);
-    const float voxel_m = config_.voxel_m;
+  /// The cells a prism's push sweeps into, and how many of them the sensor never saw.
+  struct SweptCells {
     int swept = 0, unseen = 0;
-    ForEachColumnAhead(outline, d, [&](int x, int y) {
-      const Eigen::Vector2f centre = (Eigen::Vector2f(x, y).array() + 0.5f) * voxel_m;
-      const float travel_m = TravelToPoint(outline, centre, u, 0.f);
-      if (!(travel_m <= limits_.block_clearance_m)) return;  // beside, behind or beyond
-      for (int z = z_low; z <= z_high; ++z) {
-        if (InIgnoredBand(Eigen::Vector3i(x, y, z))) continue;
-        const Sight sight = visibility_->SightOf(
-            Eigen::Vector3f(centre.x(), centre.y(), (z + 0.5f) * voxel_m), voxel_m);
-        ++swept;
-        unseen += sight == Sight::kHidden || sight == Sight::kNoReturn;
-      }
-    });
-    return swept == 0 ? 0.f : static_cast<float>(unseen) / static_cast<float>(swept);
+    /// The unseen share; 0 when the push sweeps into no cell.
+    float UnseenShare() const {
+      return swept == 0 ? 0.f : static_cast<float>(unseen) / static_cast<float>(swept);
+    }
+  };
+
+  /// Counts into cells the layers z_low .. z_high (above the ignored floor band) of column
+  /// (x, y) when the outline, pushed along u, meets the column's centre within the clearance,
+  /// and among them those that lie behind the nearest return or have none near their ray.
+  void CountUnseenInColumn(const std::vector<Eigen::Vector2f>& outline, const Eigen::Vector2f& u,
+                           int x, int y, int z_low, int z_high, SweptCells& cells) const {
+    const float voxel_m = config_.voxel_m;
+    const Eigen::Vector2f centre = (Eigen::Vector2f(x, y).array() + 0.5f) * voxel_m;
+    const float travel_m = TravelToPoint(outline, centre, u, 0.f);
+    if (!(travel_m <= limits_.block_clearance_m)) return;  // beside, behind or beyond
+    for (int z = z_low; z <= z_high; ++z) {
+      if (InIgnoredBand(Eigen::Vector3i(x, y, z))) continue;
+      const Sight sight = visibility_->SightOf(
+          Eigen::Vector3f(centre.x(), centre.y(), (z + 0.5f) * voxel_m), voxel_m);
+      ++cells.swept;
+      cells.unseen += sight == Sight::kHidden || sight == Sight::kNoReturn;
+    }
   }
 
   /// The bottom (metres) of object o taken as a solid prism: the floor when nothing supports it

@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "sdk/parallel.h"
+#include "segment_geometry.h"
 
 namespace affmap::plugins {
 namespace {
@@ -32,13 +33,9 @@ std::vector<float> MinAlongAxis(const std::vector<float>& values, int cells, boo
 }  // namespace
 
 ViewVisibility::ViewVisibility(const affmap_segmented_view& view, int threads, int face_cells)
-    : face_cells_(face_cells) {
+    : origin_base_(SensorOriginBase(view)), face_cells_(face_cells) {
   if (face_cells < 1) throw std::invalid_argument("a cube map face needs at least one bin");
   if (threads < 1) throw std::invalid_argument("a cube map needs at least one thread");
-  if (view.sensor_origin_base != nullptr) {
-    origin_base_ = Eigen::Vector3f(view.sensor_origin_base[0], view.sensor_origin_base[1],
-                                   view.sensor_origin_base[2]);
-  }
   // Each thread bins its own block of points; the blocks' minima are then merged.
   std::vector<Faces> partial(static_cast<size_t>(threads));
   sdk::RunOnThreads(threads - 1, [&](int part) {

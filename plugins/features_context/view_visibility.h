@@ -49,7 +49,7 @@ class ViewVisibility {
   /// The face and the bin within it of a direction; false for the zero vector.
   bool BinOf(const Eigen::Vector3f& ray, int& face, int& bin) const;
 
-  Eigen::Vector3f origin_base_ = Eigen::Vector3f::Zero();
+  Eigen::Vector3f origin_base_;
   int face_cells_;
   /// Per face, the squared range (m^2) of the nearest return in each bin and the eight around
   /// it on its face (points sparser than the bins leave some empty), INFINITY where none.
