@@ -44,6 +44,11 @@ affmap_add_test_plugin(manifest_wrong_kind DEFINES [[TP_NAME="manifest_wrong_kin
 affmap_add_test_manifest(manifest_wrong_kind "{\"name\": \"manifest_wrong_kind\", \"kind\": \"classifier\"}\n")
 # In a subfolder: the host scans non-recursively and must not see it.
 affmap_add_test_plugin(nested DIR nested DEFINES [[TP_NAME="nested"]])
+# A classifier whose fit fails beyond the service's two-row trial, alone in its folder so that a
+# service can load it without the broken plugins beside it.
+affmap_add_test_plugin(fit_fails DIR classifiers DEFINES [[TP_NAME="fit_fails"]] TP_CLASSIFIER)
+affmap_add_test_manifest(classifiers/fit_fails
+  "{\"name\": \"fit_fails\", \"kind\": \"classifier\", \"version\": \"0.1.0\", \"abi\": \"1.0\", \"library\": \"fit_fails.so\", \"description\": \"test\"}\n")
 # Not a library at all, and a file that is not a *.so.
 file(GENERATE OUTPUT ${AFFMAP_TEST_PLUGIN_DIR}/not_elf.so CONTENT "this is not a shared library\n")
 file(GENERATE OUTPUT ${AFFMAP_TEST_PLUGIN_DIR}/readme.txt CONTENT "not a plugin\n")

@@ -8,7 +8,10 @@
  *   TP_NULL_COMPUTE     a features vtable without compute
  *   TP_NULL_DESCRIPTOR  the entry point returns NULL
  *   TP_NO_ENTRY         exports another symbol instead of affmap_plugin_v1
+ *   TP_CLASSIFIER       a classifier instead: it fits two rows (the service's trial fit of the
+ *                       options) and refuses more, so a training job fails late, at its fit
  * Plain C with file-static data only, so dlclose really unloads it. */
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -82,9 +85,51 @@ TP_UNUSED static const affmap_feature_vtable kVtable = {&num_features, &feature_
 #define TP_VTABLE (&kVtable)
 #endif
 
+TP_UNUSED static int load(void* self, const char* model_json, affmap_error* err) {
+  (void)self, (void)model_json, (void)err;
+  return 0;
+}
+
+TP_UNUSED static int train(void* self, const float* features, const uint8_t* targets, size_t rows,
+                           size_t cols, size_t num_labels, const char* options_json,
+                           char** model_json_out, affmap_error* err) {
+  (void)self, (void)features, (void)targets, (void)cols, (void)num_labels, (void)options_json;
+  if (rows > 2) {
+    char message[96];
+    snprintf(message, sizeof message, "test classifier refuses to fit %zu rows", rows);
+    write_error(err, message);
+    return 1;
+  }
+  *model_json_out = malloc(3);
+  if (*model_json_out == NULL) return 1;
+  memcpy(*model_json_out, "{}", 3);
+  return 0;
+}
+
+TP_UNUSED static int predict(void* self, const float* features, size_t rows, size_t cols,
+                             float* out, affmap_error* err) {
+  (void)self, (void)features, (void)cols, (void)err;
+  for (size_t i = 0; i < rows * 6; ++i) out[i] = 0.5f; /* the six labels */
+  return 0;
+}
+
+TP_UNUSED static void free_string(void* self, char* text) {
+  (void)self;
+  free(text);
+}
+
+TP_UNUSED static const affmap_classifier_vtable kClassifierVtable = {&load, &train, &predict,
+                                                                     &free_string};
+
+#ifdef TP_CLASSIFIER
+TP_UNUSED static const affmap_plugin_descriptor kDescriptor = {
+    TP_ABI_MAJOR, TP_ABI_MINOR, AFFMAP_PLUGIN_CLASSIFIER, TP_NAME, "0.1.0", &create,
+    &destroy,     NULL,         &kClassifierVtable};
+#else
 TP_UNUSED static const affmap_plugin_descriptor kDescriptor = {
     TP_ABI_MAJOR, TP_ABI_MINOR, (affmap_plugin_kind)(TP_KIND), TP_NAME, "0.1.0", &create, &destroy,
     TP_VTABLE,    NULL};
+#endif
 
 #ifdef TP_NO_ENTRY
 TP_EXPORT const affmap_plugin_descriptor* affmap_plugin_v0(void) { return &kDescriptor; }

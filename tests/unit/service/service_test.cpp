@@ -367,6 +367,32 @@ TEST_F(ServiceTest, MemberSeedsTrainAModelOfMembers) {
   EXPECT_NE(few_scans.message.find("(2 scans, 3 folds)"), std::string::npos) << few_scans.message;
 }
 
+// A job whose fit fails after its scenes are generated: it fails with the plugin's message,
+// removes the scenes and stores no model. Uses the test classifier of tests/plugins.
+TEST_F(ServiceTest, AJobFailingAfterItsScenesAreGeneratedLeavesNothingBehind) {
+  config_.plugin_dirs = {std::string(AFFMAP_TEST_PLUGIN_DIR) + "/classifiers"};
+  auto service = Open();
+  ASSERT_TRUE(service);
+  auto models_before = service->ListModels();
+  ASSERT_TRUE(models_before.ok());
+  const int64_t active_before = service->ActiveModelId();
+  TrainRequest request;
+  request.use_labelled = false;
+  request.folds = 2;
+  request.classifier = "fit_fails";
+  request.synthetic_seeds = std::make_pair(uint64_t{1}, uint64_t{1});
+  const store::JobRecord job = TrainToTheEnd(*service, request);
+  ASSERT_EQ(job.state, "failed") << job.message;
+  EXPECT_NE(job.message.find("test classifier refuses to fit"), std::string::npos) << job.message;
+  EXPECT_GT(job.progress, 0.5) << "it failed at the fit, after the scenes: " << job.message;
+  const auto job_folder = std::filesystem::path(config_.data_dir) / "jobs" / std::to_string(job.id);
+  EXPECT_FALSE(std::filesystem::exists(job_folder)) << "the generated scenes were left behind";
+  auto models_after = service->ListModels();
+  ASSERT_TRUE(models_after.ok());
+  EXPECT_EQ(models_after->size(), models_before->size());
+  EXPECT_EQ(service->ActiveModelId(), active_before);
+}
+
 TEST_F(ServiceTest, BadUploadsAreRefusedWithTheirCauseAndStoreNothing) {
   auto service = Open();
   ASSERT_TRUE(service);
