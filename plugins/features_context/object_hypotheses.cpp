@@ -725,18 +725,19 @@ class HypothesisBuilder {
         ++object.prism_hits[d];
         object.prism_free_m[d] = std::min(object.prism_free_m[d], std::max(gap_m, 0.f));
       };
-      SweptCells swept;
+      SweptCells cells;
       ForEachColumnAhead(outline, d, [&](int x, int y) {
         ForEachEntryInColumn(x, y, z_low, z_high, test);
-        CountUnseenInColumn(outline, u, x, y, z_low, z_high, swept);
+        CountUnseenInColumn(outline, u, x, y, z_low, z_high, cells);
       });
-      object.prism_unseen[d] = swept.UnseenShare();
+      object.prism_unseen[d] = cells.UnseenShare();
     }
   }
 
   /// The cells a prism's push sweeps into, and how many of them the sensor never saw.
   struct SweptCells {
-    int swept = 0, unseen = 0;
+    int swept = 0;   ///< cells swept into within the clearance
+    int unseen = 0;  ///< of those, behind the nearest return or with none near their ray
     /// The unseen share; 0 when the push sweeps into no cell.
     float UnseenShare() const {
       return swept == 0 ? 0.f : static_cast<float>(unseen) / static_cast<float>(swept);

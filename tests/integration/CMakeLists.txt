@@ -5,7 +5,7 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
 find_package(SQLite3 REQUIRED)
 
-# The broken test plugins (tests/unit/plugin_host adds them when it is configured first).
+# The test plugins (tests/unit/plugin_host or service adds them when configured first).
 if(NOT TARGET affmap_test_plugins AND EXISTS ${CMAKE_SOURCE_DIR}/tests/plugins/CMakeLists.txt)
   add_subdirectory(${CMAKE_SOURCE_DIR}/tests/plugins ${CMAKE_BINARY_DIR}/tests/plugins)
 endif()

@@ -1,5 +1,6 @@
-# Test plugins for the plugin host: one good feature plugin and a set of broken ones, each a
-# MODULE built from test_plugin.c with defines, into ${AFFMAP_TEST_PLUGIN_DIR} with manifests.
+# Test plugins: one good feature plugin, a set of broken ones and a classifier whose fit fails,
+# each a MODULE built from test_plugin.c with defines, into ${AFFMAP_TEST_PLUGIN_DIR} with
+# manifests.
 set(AFFMAP_TEST_PLUGIN_DIR ${CMAKE_BINARY_DIR}/test-plugins)
 set(AFFMAP_TEST_PLUGIN_DIR ${AFFMAP_TEST_PLUGIN_DIR} PARENT_SCOPE)
 add_custom_target(affmap_test_plugins)

@@ -1,5 +1,5 @@
 /* A tiny feature plugin for the plugin host's tests. Compile definitions make it broken in one
- * way each (see CMakeLists.txt):
+ * way each, or a classifier (see CMakeLists.txt):
  *   TP_NAME "x"         the descriptor's name (default "good_features")
  *   TP_ABI_MAJOR, TP_ABI_MINOR   the declared ABI (default the SDK's)
  *   TP_KIND n           the declared kind (default AFFMAP_PLUGIN_FEATURES)
@@ -85,15 +85,25 @@ TP_UNUSED static const affmap_feature_vtable kVtable = {&num_features, &feature_
 #define TP_VTABLE (&kVtable)
 #endif
 
+/* The labels a classifier writes per row: the host's six. */
+#define TP_NUM_LABELS 6
+
 TP_UNUSED static int load(void* self, const char* model_json, affmap_error* err) {
-  (void)self, (void)model_json, (void)err;
+  (void)self;
+  (void)model_json;
+  (void)err;
   return 0;
 }
 
 TP_UNUSED static int train(void* self, const float* features, const uint8_t* targets, size_t rows,
                            size_t cols, size_t num_labels, const char* options_json,
                            char** model_json_out, affmap_error* err) {
-  (void)self, (void)features, (void)targets, (void)cols, (void)num_labels, (void)options_json;
+  (void)self;
+  (void)features;
+  (void)targets;
+  (void)cols;
+  (void)num_labels;
+  (void)options_json;
   if (rows > 2) {
     char message[96];
     snprintf(message, sizeof message, "test classifier refuses to fit %zu rows", rows);
@@ -101,15 +111,21 @@ TP_UNUSED static int train(void* self, const float* features, const uint8_t* tar
     return 1;
   }
   *model_json_out = malloc(3);
-  if (*model_json_out == NULL) return 1;
+  if (*model_json_out == NULL) {
+    write_error(err, "test classifier is out of memory");
+    return 1;
+  }
   memcpy(*model_json_out, "{}", 3);
   return 0;
 }
 
 TP_UNUSED static int predict(void* self, const float* features, size_t rows, size_t cols,
                              float* out, affmap_error* err) {
-  (void)self, (void)features, (void)cols, (void)err;
-  for (size_t i = 0; i < rows * 6; ++i) out[i] = 0.5f; /* the six labels */
+  (void)self;
+  (void)features;
+  (void)cols;
+  (void)err;
+  for (size_t i = 0; i < rows * TP_NUM_LABELS; ++i) out[i] = 0.5f;
   return 0;
 }
 

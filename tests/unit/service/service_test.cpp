@@ -367,9 +367,10 @@ TEST_F(ServiceTest, MemberSeedsTrainAModelOfMembers) {
   EXPECT_NE(few_scans.message.find("(2 scans, 3 folds)"), std::string::npos) << few_scans.message;
 }
 
-// A job whose fit fails after its scenes are generated: it fails with the plugin's message,
-// removes the scenes and stores no model. Uses the test classifier of tests/plugins.
-TEST_F(ServiceTest, AJobFailingAfterItsScenesAreGeneratedLeavesNothingBehind) {
+// A job whose fit fails after its scenes are generated: it fails with the plugin's message and
+// stores no model (its scenes were removed before the fit, as every job's are). Uses the test
+// classifier of tests/plugins.
+TEST_F(ServiceTest, AJobFailingAtItsFitAfterGeneratingScenesStoresNoModel) {
   config_.plugin_dirs = {std::string(AFFMAP_TEST_PLUGIN_DIR) + "/classifiers"};
   auto service = Open();
   ASSERT_TRUE(service);
