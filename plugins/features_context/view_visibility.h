@@ -23,9 +23,8 @@ enum class Sight {
 /// The nearest return per direction from the sensor origin, binned on a cube map (six faces of
 /// face_cells x face_cells bins, 0.45 degrees at a face's centre for 256, finer towards its
 /// edges) and looked up with the bins around (a return within a bin of the ray counts; the bins
-/// around stop at a face's edge). Every
-/// finite point of the view enters it; a view joined from several of a scene (whose sensors stand a
-/// few centimetres apart) is seen from its one origin.
+/// around stop at a face's edge). Every finite point of the view enters it; a view joined from
+/// several of a scene (whose sensors stand a few centimetres apart) is seen from its one origin.
 class ViewVisibility {
  public:
   /// Bins every finite point of view, seen from view.sensor_origin_base (the base frame's
