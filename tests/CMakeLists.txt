@@ -4,6 +4,10 @@ include(GoogleTest)
 # Tests that read ../shared/data find it here; they skip with a message when it is absent.
 get_filename_component(AFFMAP_SHARED_DATA_DIR ${CMAKE_SOURCE_DIR}/../shared/data ABSOLUTE)
 
+# The test plugins (tests/plugins): built into this folder before any test that loads them.
+set(AFFMAP_TEST_PLUGIN_DIR ${CMAKE_BINARY_DIR}/test-plugins)
+add_subdirectory(plugins)
+
 # The dashboard's browser tests: headless Chromium driven by playwright-core (tests/web).
 if(TARGET affmap_web)
   add_test(NAME web_dashboard COMMAND ${AFFMAP_NODE} ${CMAKE_SOURCE_DIR}/tests/web/run.mjs)

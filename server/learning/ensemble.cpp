@@ -2,6 +2,7 @@
 
 #include <numeric>
 #include <string>
+#include <utility>
 
 namespace affmap {
 namespace {
@@ -106,15 +107,25 @@ Result<TrainedMembers> TrainMembersOnEveryRow(const Eigen::MatrixXf& features,
                       prior);
 }
 
-void RecordTrainedMembers(const TrainedMembers& trained, ModelFile* model) {
-  model->parameters = trained.classifiers.front().parameters();
-  model->members.clear();
+ModelFile TrainedModelFile(const TrainedMembers& trained, TrainingProvenance provenance) {
+  ModelFile model;
+  const Classifier& first = trained.classifiers.front();
+  model.classifier_name = first.name();
+  model.classifier_version = first.version();
+  model.parameters = first.parameters();
   if (trained.classifiers.size() >= 2) {
     for (const Classifier& member : trained.classifiers) {
-      model->members.push_back(member.parameters());
+      model.members.push_back(member.parameters());
     }
   }
-  model->log_odds_offsets = trained.offsets;
+  model.log_odds_offsets = trained.offsets;
+  model.feature_names = std::move(provenance.feature_names);
+  model.robot_profile = provenance.robot_profile;
+  model.training.scenes = std::move(provenance.scenes);
+  model.training.segments = provenance.segments;
+  model.training.created_at = CurrentUtcTimestamp();
+  model.pipeline = std::move(provenance.pipeline);
+  return model;
 }
 
 Result<std::vector<LabelProbabilities>> PredictMeanLogOdds(

@@ -56,10 +56,20 @@ Result<TrainedMembers> TrainMembersOnEveryRow(const Eigen::MatrixXf& features,
                                               const affmap_plugin_descriptor* descriptor,
                                               const nlohmann::json& options, PriorSource prior);
 
-/// Records trained members (at least one, as TrainMembers makes them) in model: the first's
-/// parameters, every member's when there are two
-/// or more (a format_version 2 file), and their offsets.
-void RecordTrainedMembers(const TrainedMembers& trained, ModelFile* model);
+/// What a trained model file records besides its classifiers: the rows' layout and origin.
+struct TrainingProvenance {
+  std::vector<std::string> feature_names;  ///< the feature columns, in order
+  RobotProfile robot_profile;              ///< the profile the training labels were computed with
+  std::vector<std::string> scenes;         ///< where the training rows came from
+  size_t segments = 0;                     ///< training rows
+  nlohmann::json pipeline = nlohmann::json::object();  ///< the pipeline record (pipeline_record.h)
+};
+
+/// The model file of trained members (at least one, as TrainMembers makes them): the first's
+/// plugin name, version and parameters, every member's parameters when there are two or more (a
+/// format_version 2 file), their offsets, the provenance, and now as its creation time. Metrics
+/// are left empty.
+ModelFile TrainedModelFile(const TrainedMembers& trained, TrainingProvenance provenance);
 
 /// Probabilities from the mean of the classifiers' log-odds (ClampedLogOdds of each); one
 /// classifier's output unchanged. No offsets are applied.

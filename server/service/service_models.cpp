@@ -329,7 +329,7 @@ Result<ModelFile> AffmapService::TrainModelFile(store::JobRecord& job, const Tra
   const Eigen::MatrixXf features = ToMatrix(rows.features, FeatureNames().size());
   const affmap_plugin_descriptor* descriptor = runtime_->Classifier(request.classifier);
   const int num_members = std::max<int>(1, static_cast<int>(request.member_seeds.size()));
-  ModelFile file;
+  nlohmann::json metrics = nlohmann::json::object();
   std::set<int> groups;  // the scored groups; train-only rows (negative) are none
   for (int group : rows.group) {
     if (group >= 0) groups.insert(group);
@@ -339,21 +339,16 @@ Result<ModelFile> AffmapService::TrainModelFile(store::JobRecord& job, const Tra
     auto cv = CrossValidate(features, rows.truth, rows.group, request.folds, descriptor,
                             request.options, request.prior, num_members);
     if (!cv.ok()) return cv.status();
-    file.metrics = {{"cross_validation", Table2ToJson(cv->table)}, {"folds", request.folds}};
+    metrics = {{"cross_validation", Table2ToJson(cv->table)}, {"folds", request.folds}};
   }
   UpdateJob(job, "running", 0.85, "training the final model");
   auto trained = TrainMembersOnEveryRow(features, rows.truth, rows.group, num_members, descriptor,
                                         request.options, request.prior);
   if (!trained.ok()) return trained.status();
-  RecordTrainedMembers(*trained, &file);
-  file.classifier_name = trained->classifiers.front().name();
-  file.classifier_version = trained->classifiers.front().version();
-  file.feature_names = FeatureNames();
-  file.robot_profile = runtime_->Active()->model.file().robot_profile;
-  file.training.scenes = rows.sources;
-  file.training.segments = rows.truth.size();
-  file.training.created_at = CurrentUtcTimestamp();
-  file.pipeline = runtime_->pipeline_record();
+  ModelFile file =
+      TrainedModelFile(*trained, {FeatureNames(), runtime_->Active()->model.file().robot_profile,
+                                  rows.sources, rows.truth.size(), runtime_->pipeline_record()});
+  file.metrics = std::move(metrics);
   return file;
 }
 

@@ -5,11 +5,6 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
 find_package(SQLite3 REQUIRED)
 
-# The test plugins (tests/unit/plugin_host or service adds them when configured first).
-if(NOT TARGET affmap_test_plugins AND EXISTS ${CMAKE_SOURCE_DIR}/tests/plugins/CMakeLists.txt)
-  add_subdirectory(${CMAKE_SOURCE_DIR}/tests/plugins ${CMAKE_BINARY_DIR}/tests/plugins)
-endif()
-
 set(AFFMAPD_BIN_PATH "${CMAKE_BINARY_DIR}/bin/affmapd" CACHE FILEPATH
     "affmapd for the integration tests when this build has no affmapd target")
 if(TARGET affmapd)
@@ -29,7 +24,7 @@ target_link_libraries(affmap_itest_support PUBLIC
 target_compile_definitions(affmap_itest_support PRIVATE
   AFFMAPD_BIN_DEFAULT="${itest_server_bin}"
   AFFMAP_BUILTIN_PLUGIN_DIR="${AFFMAP_PLUGIN_OUTPUT_DIR}"
-  AFFMAP_TEST_PLUGIN_DIR="${CMAKE_BINARY_DIR}/test-plugins")
+  AFFMAP_TEST_PLUGIN_DIR="${AFFMAP_TEST_PLUGIN_DIR}")
 target_compile_definitions(affmap_itest_support PUBLIC AFFMAP_VERSION="${PROJECT_VERSION}")
 
 affmap_add_test(affmapd_api_test
@@ -53,9 +48,7 @@ affmap_add_test(affmapd_lifecycle_test
 # the tests (and runs them with AFFMAPD_BIN against another build) turns this off.
 option(AFFMAP_ITEST_BUILD_SERVER "Integration tests depend on the affmapd and plugin targets" ON)
 foreach(test_target affmapd_api_test affmapd_data_test affmapd_lifecycle_test)
-  if(TARGET affmap_test_plugins)
-    add_dependencies(${test_target} affmap_test_plugins)
-  endif()
+  add_dependencies(${test_target} affmap_test_plugins)
   if(AFFMAP_ITEST_BUILD_SERVER)
     foreach(server_target affmapd features_paper_module features_color_module
                           features_context_module classifier_logreg_module)

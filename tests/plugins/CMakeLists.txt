@@ -1,8 +1,6 @@
 # Test plugins: one good feature plugin, a set of broken ones and a classifier whose fit fails,
 # each a MODULE built from test_plugin.c with defines, into ${AFFMAP_TEST_PLUGIN_DIR} with
-# manifests.
-set(AFFMAP_TEST_PLUGIN_DIR ${CMAKE_BINARY_DIR}/test-plugins)
-set(AFFMAP_TEST_PLUGIN_DIR ${AFFMAP_TEST_PLUGIN_DIR} PARENT_SCOPE)
+# manifests (tests/CMakeLists.txt names the folder).
 add_custom_target(affmap_test_plugins)
 
 # affmap_add_test_plugin(file_stem [DIR subfolder] [DEFINES ...]): <dir>/<file_stem>.so.

@@ -119,22 +119,6 @@ Status AppendMemberRows(const std::vector<std::filesystem::path>& folders, int m
   return AppendLabelledRows(*rows, std::move(*extra), TrainOnlyGroupOfMember(member));
 }
 
-/// The model file of rows, classifier and pipeline, without the classifier parameters and offsets
-/// (RecordTrainedMembers sets them).
-ModelFile DescribeModel(const LabelledRows& rows, const Classifier& classifier,
-                        const PipelineConfig& config) {
-  ModelFile model;
-  model.classifier_name = classifier.name();
-  model.classifier_version = classifier.version();
-  model.feature_names = rows.feature_names;
-  model.robot_profile = rows.profile;
-  model.training.scenes = rows.scene_names;
-  model.training.segments = rows.truth.size();
-  model.training.created_at = CurrentUtcTimestamp();
-  model.pipeline = PipelineRecord(config);
-  return model;
-}
-
 /// Writes one CSV line per scored row: origin, truth, out-of-fold probabilities, features.
 Status WriteRowsCsv(const std::string& path, const LabelledRows& rows,
                     const std::vector<LabelProbabilities>& out_of_fold) {
@@ -244,8 +228,9 @@ int RunTrain(const Args& args) {
   auto members = TrainMembersOnEveryRow(rows->features, rows->truth, rows->group, num_members,
                                         descriptor, *options, *prior);
   if (!members.ok()) return Failure("train", members.status());
-  ModelFile model = DescribeModel(*rows, members->classifiers.front(), config);
-  RecordTrainedMembers(*members, &model);
+  ModelFile model =
+      TrainedModelFile(*members, {rows->feature_names, rows->profile, rows->scene_names,
+                                  rows->truth.size(), PipelineRecord(config)});
   model.metrics = metrics;
   if (*prior == PriorSource::kScoredRows && train_folders.empty()) {
     std::fprintf(stderr, "--prior scored without --also-train: every row is scored, no shift\n");

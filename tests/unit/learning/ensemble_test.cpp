@@ -196,5 +196,34 @@ TEST(EnsembleTest, AModelFileOfMembersPredictsTheirShiftedMeanAndNamesABrokenMem
   EXPECT_EQ(broken.status().message().rfind("member 2 of 2: ", 0), 0u) << broken.status().message();
 }
 
+TEST(EnsembleTest, TheModelFileOfMembersRecordsEachMemberAndTheProvenance) {
+  const TwoMembersData two;
+  auto both = TrainBoth(two, PriorSource::kScoredRows);
+  ASSERT_TRUE(both.ok()) << both.status().ToString();
+  RobotProfile profile;
+  profile.name = "tall";
+  const ModelFile file = TrainedModelFile(
+      *both, {{"f0", "f1", "f2", "f3"}, profile, {"scene_a", "scene_b"}, 280, {{"voxel_m", 0.02}}});
+  EXPECT_EQ(file.classifier_name, "classifier_logreg");
+  EXPECT_EQ(file.classifier_version, both->classifiers.front().version());
+  ASSERT_EQ(file.members.size(), 2u);
+  EXPECT_EQ(file.members[1], both->classifiers[1].parameters());
+  EXPECT_EQ(file.parameters, both->classifiers[0].parameters());
+  EXPECT_EQ(file.log_odds_offsets, both->offsets);
+  EXPECT_EQ(file.feature_names, (std::vector<std::string>{"f0", "f1", "f2", "f3"}));
+  EXPECT_EQ(file.robot_profile.name, "tall");
+  EXPECT_EQ(file.training.scenes, (std::vector<std::string>{"scene_a", "scene_b"}));
+  EXPECT_EQ(file.training.segments, 280u);
+  EXPECT_FALSE(file.training.created_at.empty());
+  EXPECT_EQ(file.pipeline, (nlohmann::json{{"voxel_m", 0.02}}));
+  EXPECT_TRUE(file.metrics.empty());
+
+  TrainedMembers one;
+  one.classifiers.push_back(std::move(both->classifiers.front()));
+  const ModelFile single = TrainedModelFile(one, {});
+  EXPECT_TRUE(single.members.empty()) << "one classifier is a format_version 1 file";
+  EXPECT_EQ(single.parameters, one.classifiers.front().parameters());
+}
+
 }  // namespace
 }  // namespace affmap

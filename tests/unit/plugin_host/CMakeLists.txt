@@ -1,9 +1,3 @@
-# The test plugins (tests/plugins) build here unless tests/CMakeLists.txt added them already.
-if(NOT TARGET affmap_test_plugins)
-  add_subdirectory(${CMAKE_SOURCE_DIR}/tests/plugins ${CMAKE_BINARY_DIR}/tests/plugins)
-endif()
-set(AFFMAP_TEST_PLUGIN_DIR ${CMAKE_BINARY_DIR}/test-plugins)
-
 affmap_add_test(plugin_host_test
   SOURCES
     builtin_plugins_test.cpp

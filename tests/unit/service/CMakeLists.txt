@@ -3,9 +3,5 @@ affmap_add_test(service_test
     model_swap_gate_test.cpp
   LIBS affmap_service affmap_synth affmap_cloud_io)
 # The test classifier plugin (tests/plugins) that fails at its fit.
-if(NOT TARGET affmap_test_plugins)
-  add_subdirectory(${CMAKE_SOURCE_DIR}/tests/plugins ${CMAKE_BINARY_DIR}/tests/plugins)
-endif()
-target_compile_definitions(service_test PRIVATE
-  AFFMAP_TEST_PLUGIN_DIR="${CMAKE_BINARY_DIR}/test-plugins")
+target_compile_definitions(service_test PRIVATE AFFMAP_TEST_PLUGIN_DIR="${AFFMAP_TEST_PLUGIN_DIR}")
 add_dependencies(service_test affmap_test_plugins)
