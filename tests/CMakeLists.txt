@@ -65,6 +65,9 @@ set_tests_properties(cli_train_monotone PROPERTIES TIMEOUT 300 LABELS cli)
 add_test(NAME cli_train_prior
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/train_prior.sh $<TARGET_FILE:affmap>)
 set_tests_properties(cli_train_prior PROPERTIES TIMEOUT 300 LABELS cli)
+add_test(NAME cli_blockers
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/blockers.sh $<TARGET_FILE:affmap>)
+set_tests_properties(cli_blockers PROPERTIES TIMEOUT 300 LABELS cli)
 add_test(NAME cli_pipeline_record
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/pipeline_record.sh $<TARGET_FILE:affmap>)
 set_tests_properties(cli_pipeline_record PROPERTIES TIMEOUT 300 LABELS cli)

@@ -33,6 +33,10 @@
       prism sweeps into that lie behind what the sensor saw, or where it saw nothing), over the
       (segment, direction) pairs of the segments of neither floor nor wall role: how often the
       labels let the push through, and the pushes the p_ columns allow that the labels block.
+  rows_csv.py blockers A.csv BLOCKERS.csv
+      the (segment, direction) pairs the p_ columns allow and the labels block, by the class of
+      the pushed object and the classes of what blocks it (BLOCKERS.csv: the output of `affmap
+      blockers --scenes` on the same scenes), and the ten (object, direction) pairs holding most.
 
 Standard library only (csv, json, math, os).
 """
@@ -254,6 +258,32 @@ def unseen(path):
               f"{free / pairs:5.2f} {wrong:17d}")
 
 
+def blockers(path, blockers_path):
+    with open(blockers_path, newline="") as f:
+        why = {(row["scene"], row["object"], row["label"]): row for row in csv.DictReader(f)}
+    by_classes, by_push = collections.Counter(), collections.Counter()
+    wrong = unexplained = 0
+    for row in read_rows(path):
+        for label in PUSH_DIRECTIONS:
+            if row["truth_" + label] == "1" or float(row["p_" + label]) <= 0.5:
+                continue
+            wrong += 1
+            entry = why.get((row["scene"], row["object"], label))
+            if entry is None:  # a static object, or one BLOCKERS.csv does not list
+                unexplained += 1
+                continue
+            blocker_classes = sorted({b.split(":")[0] for b in entry["blockers"].split("+")})
+            by_classes[entry["class"] + " <- " + "+".join(blocker_classes)] += 1
+            by_push[(row["scene"], row["object"], entry["class"], label, entry["blockers"])] += 1
+    print(f"{wrong} pairs allowed and blocked; {unexplained} of them on objects "
+          f"{os.path.basename(blockers_path)} does not list (floor, walls)")
+    for classes, count in by_classes.most_common():
+        print(f"{count:6d}  {classes}")
+    print("the ten (object, direction) pairs holding most:")
+    for (scene, obj, object_class, label, who), count in by_push.most_common(10):
+        print(f"{count:6d}  {scene} {object_class} {obj} {label}: {who}")
+
+
 def pieces(path):
     rows = read_rows(path)
     true_object = lambda row: (row["scene"], row["view"], row["object"])
@@ -294,6 +324,8 @@ def main():
         rules(sys.argv[2])
     elif len(sys.argv) == 4 and sys.argv[1] == "hits":
         hits(sys.argv[2], sys.argv[3])
+    elif len(sys.argv) == 4 and sys.argv[1] == "blockers":
+        blockers(sys.argv[2], sys.argv[3])
     elif len(sys.argv) == 3 and sys.argv[1] == "unseen":
         unseen(sys.argv[2])
     else:

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
+#include <string>
 
 #include "synth/geometry.h"
 
@@ -45,15 +47,34 @@ bool ReachesIntoBand(const ObjectBox& box, const RobotProfile& profile) {
          box.bottom_z_m <= profile.reach_max_z_m + kLimitSlackM;
 }
 
-bool IsPushable(const std::vector<SceneObject>& objects, int index, const SupportGraph& graph,
-                const Eigen::Vector3d& direction, const RobotProfile& profile) {
-  if (!ReachesIntoBand(ComputeObjectBox(objects[index]), profile)) return false;
+/// The objects a push of object `index` ignores: the floor, its supporters and its load.
+std::vector<bool> IgnoredByPush(const std::vector<SceneObject>& objects, int index,
+                                const SupportGraph& graph) {
   std::vector<bool> ignored = MarkIndices(objects.size(), SupportersOf(graph, index));
   for (int load : LoadOf(graph, index)) ignored[load] = true;
   for (size_t i = 0; i < objects.size(); ++i) {
     if (IsFloor(objects[i])) ignored[i] = true;
   }
-  return SweepIsFree(objects, index, direction, profile.block_clearance_m, ignored);
+  return ignored;
+}
+
+/// True when object `index`, moved by s * direction for some s in (0, clearance_m] sampled at
+/// kSweepStepM, overlaps object `other`.
+bool SweepMeets(const std::vector<SceneObject>& objects, int index,
+                const Eigen::Vector3d& direction, double clearance_m, size_t other) {
+  const int steps = static_cast<int>(std::lround(clearance_m / kSweepStepM));
+  for (int step = 1; step <= steps; ++step) {
+    const Eigen::Vector3d offset_m = direction * (step * kSweepStepM);
+    if (ObjectsOverlap(objects[index], offset_m, objects[other])) return true;
+  }
+  return false;
+}
+
+bool IsPushable(const std::vector<SceneObject>& objects, int index, const SupportGraph& graph,
+                const Eigen::Vector3d& direction, const RobotProfile& profile) {
+  if (!ReachesIntoBand(ComputeObjectBox(objects[index]), profile)) return false;
+  return SweepIsFree(objects, index, direction, profile.block_clearance_m,
+                     IgnoredByPush(objects, index, graph));
 }
 
 bool IsLiftable(const std::vector<SceneObject>& objects, int index, const SupportGraph& graph,
@@ -106,15 +127,42 @@ std::vector<int> SupportersOf(const SupportGraph& graph, int index) {
 bool SweepIsFree(const std::vector<SceneObject>& objects, int index,
                  const Eigen::Vector3d& direction, double clearance_m,
                  const std::vector<bool>& ignored) {
-  const int steps = static_cast<int>(std::lround(clearance_m / kSweepStepM));
   for (size_t other = 0; other < objects.size(); ++other) {
     if (static_cast<int>(other) == index || ignored[other]) continue;
-    for (int step = 1; step <= steps; ++step) {
-      const Eigen::Vector3d offset_m = direction * (step * kSweepStepM);
-      if (ObjectsOverlap(objects[index], offset_m, objects[other])) return false;
-    }
+    if (SweepMeets(objects, index, direction, clearance_m, other)) return false;
   }
   return true;
+}
+
+Eigen::Vector3d PushDirection(int push_label) {
+  switch (push_label) {
+    case kPushableForward:
+      return Eigen::Vector3d::UnitX();
+    case kPushableBackward:
+      return -Eigen::Vector3d::UnitX();
+    case kPushableLeft:
+      return Eigen::Vector3d::UnitY();
+    case kPushableRight:
+      return -Eigen::Vector3d::UnitY();
+    default:
+      throw std::invalid_argument("not a push label: " + std::to_string(push_label));
+  }
+}
+
+PushBlockers FindPushBlockers(const std::vector<SceneObject>& objects, int index,
+                              const SupportGraph& graph, const Eigen::Vector3d& direction,
+                              const RobotProfile& profile) {
+  PushBlockers blockers;
+  if (objects[index].is_static || objects[index].parts.empty()) return blockers;
+  blockers.out_of_reach = !ReachesIntoBand(ComputeObjectBox(objects[index]), profile);
+  const std::vector<bool> ignored = IgnoredByPush(objects, index, graph);
+  for (size_t other = 0; other < objects.size(); ++other) {
+    if (static_cast<int>(other) == index || ignored[other]) continue;
+    if (SweepMeets(objects, index, direction, profile.block_clearance_m, other)) {
+      blockers.objects.push_back(static_cast<int>(other));
+    }
+  }
+  return blockers;
 }
 
 bool IsGraspable(const SceneObject& object, const RobotProfile& profile) {
@@ -131,11 +179,8 @@ LabelTruth ComputeObjectLabels(const std::vector<SceneObject>& objects, int inde
                                const SupportGraph& graph, const RobotProfile& profile) {
   LabelTruth labels{};
   if (objects[index].is_static || objects[index].parts.empty()) return labels;
-  const Eigen::Vector3d directions[4] = {Eigen::Vector3d::UnitX(), -Eigen::Vector3d::UnitX(),
-                                         Eigen::Vector3d::UnitY(), -Eigen::Vector3d::UnitY()};
-  const int push_labels[4] = {kPushableForward, kPushableBackward, kPushableLeft, kPushableRight};
-  for (int d = 0; d < 4; ++d) {
-    labels[push_labels[d]] = IsPushable(objects, index, graph, directions[d], profile);
+  for (int label = kPushableForward; label <= kPushableRight; ++label) {
+    labels[label] = IsPushable(objects, index, graph, PushDirection(label), profile);
   }
   labels[kLiftable] = IsLiftable(objects, index, graph, profile);
   labels[kGraspable] = IsGraspable(objects[index], profile);

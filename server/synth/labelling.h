@@ -33,6 +33,24 @@ bool SweepIsFree(const std::vector<SceneObject>& objects, int index,
                  const Eigen::Vector3d& direction, double clearance_m,
                  const std::vector<bool>& ignored);
 
+/// The unit vector (base frame) of a push label, kPushableForward (+x) to kPushableRight (-y);
+/// std::invalid_argument for any other label.
+Eigen::Vector3d PushDirection(int push_label);
+
+/// Why a push of an object is blocked: each object in its way, and whether it lies outside the
+/// band of heights the arms reach. The push is free when objects is empty and out_of_reach false.
+struct PushBlockers {
+  std::vector<int> objects;   ///< indices of the objects it meets, ascending
+  bool out_of_reach = false;  ///< its top below reach_min_z or its bottom above reach_max_z
+};
+
+/// The push rule of object `index` along direction, explained: the objects other than the floor,
+/// its supporters and its load that it meets within block_clearance, and the reach band. Nothing
+/// for static objects and objects without parts (they are never pushable).
+PushBlockers FindPushBlockers(const std::vector<SceneObject>& objects, int index,
+                              const SupportGraph& graph, const Eigen::Vector3d& direction,
+                              const RobotProfile& profile);
+
 /// The six labels of one object under the profile (all false for static objects and objects
 /// without parts).
 LabelTruth ComputeObjectLabels(const std::vector<SceneObject>& objects, int index,

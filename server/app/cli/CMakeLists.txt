@@ -9,6 +9,7 @@ add_executable(affmap
   cmd_predict.cpp
   cmd_demo.cpp
   cmd_synth.cpp
+  cmd_blockers.cpp
 )
 target_include_directories(affmap PRIVATE ${CMAKE_SOURCE_DIR}/server)
 target_link_libraries(affmap PRIVATE affmap_pipeline affmap_grouping affmap_synth affmap_learning

@@ -21,6 +21,8 @@ int RunTrainGrouping(const Args& args);
 int RunEval(const Args& args);
 /// `affmap predict --scene DIR [--model MODEL] --out FILE`.
 int RunPredict(const Args& args);
+/// `affmap blockers --scenes DIR...`: the objects blocking each push the labels block (CSV).
+int RunBlockers(const Args& args);
 /// `affmap demo [--out DIR]`: synth one scene, predict it with the default model, summarise.
 int RunDemo(const Args& args);
 

@@ -13,13 +13,10 @@ using Command = int (*)(const affmap::cli::Args&);
 
 const std::map<std::string, Command>& Commands() {
   static const std::map<std::string, Command> commands = {
-      {"synth", &affmap::cli::RunSynth},
-      {"info", &affmap::cli::RunInfo},
-      {"train", &affmap::cli::RunTrain},
-      {"eval", &affmap::cli::RunEval},
-      {"predict", &affmap::cli::RunPredict},
-      {"demo", &affmap::cli::RunDemo},
-      {"train-grouping", &affmap::cli::RunTrainGrouping},
+      {"synth", &affmap::cli::RunSynth},       {"info", &affmap::cli::RunInfo},
+      {"train", &affmap::cli::RunTrain},       {"eval", &affmap::cli::RunEval},
+      {"predict", &affmap::cli::RunPredict},   {"demo", &affmap::cli::RunDemo},
+      {"blockers", &affmap::cli::RunBlockers}, {"train-grouping", &affmap::cli::RunTrainGrouping},
   };
   return commands;
 }
@@ -33,6 +30,7 @@ int PrintUsage(FILE* out) {
                "  affmap eval    --scenes DIR... [--model MODEL]\n"
                "  affmap predict --scene DIR [--model MODEL] --out FILE\n"
                "  affmap info    FILE...\n"
+               "  affmap blockers --scenes DIR...\n"
                "  affmap demo    [--out DIR]\n",
                AFFMAP_VERSION);
   return out == stdout ? 0 : 2;

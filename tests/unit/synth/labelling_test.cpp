@@ -168,5 +168,40 @@ TEST(LabellingTest, StaticObjectsGetNoLabels) {
   }
 }
 
+TEST(LabellingTest, PushBlockersNameEveryObjectInTheWayButTheLoadAndTheFloor) {
+  // A box with a box of its footprint on it, a wall 0.05 m ahead and a post 0.05 m to its left.
+  Scene scene = SceneOf({Floor(), Object(2, "wall", {BoxOnZ(2.3, 0, 0, 0.1, 6, 2.5)}),
+                         Object(3, "box", {BoxOnZ(2.0, 0, 0, 0.4, 0.4, 0.4)}),
+                         Object(4, "box", {BoxOnZ(2.0, 0, 0.4, 0.4, 0.4, 0.2)}),
+                         Object(5, "box", {BoxOnZ(2.0, 0.30, 0, 0.1, 0.1, 0.3)})});
+  const SupportGraph graph = ComputeSupportGraph(scene.objects, 0.02);
+  const auto blockers_of = [&](int index, int label) {
+    return FindPushBlockers(scene.objects, index, graph, PushDirection(label), scene.profile);
+  };
+  EXPECT_EQ(blockers_of(2, kPushableForward).objects, (std::vector<int>{1}));
+  EXPECT_EQ(blockers_of(2, kPushableLeft).objects, (std::vector<int>{4}));
+  EXPECT_TRUE(blockers_of(2, kPushableBackward).objects.empty()) << "its load moves with it";
+  EXPECT_TRUE(blockers_of(2, kPushableRight).objects.empty());
+  EXPECT_FALSE(blockers_of(2, kPushableRight).out_of_reach);
+  EXPECT_EQ(blockers_of(3, kPushableForward).objects, (std::vector<int>{1}));
+  EXPECT_TRUE(blockers_of(3, kPushableRight).objects.empty()) << "its supporter is ignored";
+  EXPECT_TRUE(blockers_of(1, kPushableBackward).objects.empty()) << "a wall is never pushed";
+
+  Scene low = SceneOf({Floor(), Object(2, "box", {BoxOnZ(2, 0, 0, 0.3, 0.3, 0.05)})});
+  const SupportGraph low_graph = ComputeSupportGraph(low.objects, 0.02);
+  const PushBlockers flat =
+      FindPushBlockers(low.objects, 1, low_graph, PushDirection(kPushableForward), low.profile);
+  EXPECT_TRUE(flat.out_of_reach) << "0.05 m tall: below reach_min_z";
+  EXPECT_TRUE(flat.objects.empty());
+}
+
+TEST(LabellingTest, PushDirectionsFollowTheBaseFrame) {
+  EXPECT_EQ(PushDirection(kPushableForward), Eigen::Vector3d(1, 0, 0));
+  EXPECT_EQ(PushDirection(kPushableBackward), Eigen::Vector3d(-1, 0, 0));
+  EXPECT_EQ(PushDirection(kPushableLeft), Eigen::Vector3d(0, 1, 0));
+  EXPECT_EQ(PushDirection(kPushableRight), Eigen::Vector3d(0, -1, 0));
+  EXPECT_THROW(PushDirection(kLiftable), std::invalid_argument);
+}
+
 }  // namespace
 }  // namespace affmap::synth

@@ -1,0 +1,68 @@
+// `affmap blockers --scenes DIR...`: why each push the labels block is blocked, by the rules of
+// ../shared/spec/affordance-labels.md applied to the scenes' parts. One CSV line per (movable
+// object, push direction) whose scene.json label is false.
+#include <cstdio>
+#include <string>
+
+#include "app/cli/arg_parser.h"
+#include "app/cli/commands.h"
+#include "core/scene.h"
+#include "synth/labelling.h"
+
+namespace affmap::cli {
+namespace {
+
+constexpr const char* kUsage = "affmap blockers --scenes DIR...";
+
+/// "class:id" of every blocker joined by '+', "out of reach", both joined by '+', or "none"
+/// when the rules find the push free (the stored label disagrees with them).
+std::string DescribeBlockers(const Scene& scene, const synth::PushBlockers& blockers) {
+  std::string text = blockers.out_of_reach ? "out of reach" : "";
+  for (int index : blockers.objects) {
+    const SceneObject& object = scene.objects[static_cast<size_t>(index)];
+    if (!text.empty()) text += "+";
+    text += object.object_class + ":" + std::to_string(object.id);
+  }
+  return text.empty() ? "none" : text;
+}
+
+void PrintSceneBlockers(const Scene& scene) {
+  const auto& objects = scene.objects;
+  const synth::SupportGraph graph =
+      synth::ComputeSupportGraph(objects, scene.profile.support_tolerance_m);
+  for (size_t i = 0; i < objects.size(); ++i) {
+    if (objects[i].is_static || objects[i].parts.empty()) continue;
+    for (int label = kPushableForward; label <= kPushableRight; ++label) {
+      if (objects[i].labels[label]) continue;
+      const synth::PushBlockers blockers = synth::FindPushBlockers(
+          objects, static_cast<int>(i), graph, synth::PushDirection(label), scene.profile);
+      std::printf("%s,%u,%s,%s,%s\n", scene.name.c_str(), objects[i].id,
+                  objects[i].object_class.c_str(), std::string(kLabelNames[label]).c_str(),
+                  DescribeBlockers(scene, blockers).c_str());
+    }
+  }
+}
+
+}  // namespace
+
+int RunBlockers(const Args& args) {
+  auto parsed = ParsedArgs::Parse(args, {"scenes"});
+  if (!parsed.ok()) return UsageError("blockers", parsed.status().message(), kUsage);
+  const std::vector<std::string> roots = parsed->values("scenes");
+  if (roots.empty()) return UsageError("blockers", "--scenes needs at least one folder", kUsage);
+  auto folders = FindSceneFolders({roots.begin(), roots.end()});
+  if (!folders.ok()) return Failure("blockers", folders.status());
+  std::printf("scene,object,class,label,blockers\n");
+  for (const auto& folder : *folders) {
+    auto scene = LoadScene(folder);
+    if (!scene.ok()) return Failure("blockers", scene.status());
+    if (scene->objects.empty()) {
+      return Failure("blockers", Status(ErrorCode::kInvalidValue,
+                                        folder.string() + ": no labelled objects in scene.json"));
+    }
+    PrintSceneBlockers(*scene);
+  }
+  return 0;
+}
+
+}  // namespace affmap::cli
