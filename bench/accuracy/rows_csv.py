@@ -275,6 +275,8 @@ def blockers(path, blockers_path):
             blocker_classes = sorted({b.split(":")[0] for b in entry["blockers"].split("+")})
             by_classes[entry["class"] + " <- " + "+".join(blocker_classes)] += 1
             by_push[(row["scene"], row["object"], entry["class"], label, entry["blockers"])] += 1
+    if wrong and unexplained == wrong:
+        sys.exit(f"blockers: no wrongly allowed pair's (scene, object) is in {blockers_path}")
     print(f"{wrong} pairs allowed and blocked; {unexplained} of them on objects "
           f"{os.path.basename(blockers_path)} does not list (floor, walls)")
     for classes, count in by_classes.most_common():

@@ -153,7 +153,10 @@ PushBlockers FindPushBlockers(const std::vector<SceneObject>& objects, int index
                               const SupportGraph& graph, const Eigen::Vector3d& direction,
                               const RobotProfile& profile) {
   PushBlockers blockers;
-  if (objects[index].is_static || objects[index].parts.empty()) return blockers;
+  if (objects[index].is_static || objects[index].parts.empty()) {
+    blockers.not_movable = true;
+    return blockers;
+  }
   blockers.out_of_reach = !ReachesIntoBand(ComputeObjectBox(objects[index]), profile);
   const std::vector<bool> ignored = IgnoredByPush(objects, index, graph);
   for (size_t other = 0; other < objects.size(); ++other) {

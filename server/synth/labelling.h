@@ -37,16 +37,18 @@ bool SweepIsFree(const std::vector<SceneObject>& objects, int index,
 /// std::invalid_argument for any other label.
 Eigen::Vector3d PushDirection(int push_label);
 
-/// Why a push of an object is blocked: each object in its way, and whether it lies outside the
-/// band of heights the arms reach. The push is free when objects is empty and out_of_reach false.
+/// Why a push of an object is blocked: each object in its way, whether it lies outside the band
+/// of heights the arms reach, and whether it is movable at all. The push is free when objects is
+/// empty and both flags are false.
 struct PushBlockers {
   std::vector<int> objects;   ///< indices of the objects it meets, ascending
-  bool out_of_reach = false;  ///< its top below reach_min_z or its bottom above reach_max_z
+  bool out_of_reach = false;  ///< its top below reach_min_z_m or its bottom above reach_max_z_m
+  bool not_movable = false;   ///< a static object or one without parts: never pushable
 };
 
 /// The push rule of object `index` along direction, explained: the objects other than the floor,
-/// its supporters and its load that it meets within block_clearance, and the reach band. Nothing
-/// for static objects and objects without parts (they are never pushable).
+/// its supporters and its load that it meets within block_clearance_m, and the reach band. Only
+/// not_movable for static objects and objects without parts.
 PushBlockers FindPushBlockers(const std::vector<SceneObject>& objects, int index,
                               const SupportGraph& graph, const Eigen::Vector3d& direction,
                               const RobotProfile& profile);

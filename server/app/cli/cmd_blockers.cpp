@@ -3,6 +3,8 @@
 // object, push direction) whose scene.json label is false.
 #include <cstdio>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "app/cli/arg_parser.h"
 #include "app/cli/commands.h"
@@ -14,8 +16,8 @@ namespace {
 
 constexpr const char* kUsage = "affmap blockers --scenes DIR...";
 
-/// "class:id" of every blocker joined by '+', "out of reach", both joined by '+', or "none"
-/// when the rules find the push free (the stored label disagrees with them).
+/// "out of reach" and "class:id" of every blocker, those that apply joined by '+', or "none" when
+/// the rules find the push free (the stored label disagrees with them).
 std::string DescribeBlockers(const Scene& scene, const synth::PushBlockers& blockers) {
   std::string text = blockers.out_of_reach ? "out of reach" : "";
   for (int index : blockers.objects) {
@@ -52,7 +54,7 @@ int RunBlockers(const Args& args) {
   if (roots.empty()) return UsageError("blockers", "--scenes needs at least one folder", kUsage);
   auto folders = FindSceneFolders({roots.begin(), roots.end()});
   if (!folders.ok()) return Failure("blockers", folders.status());
-  std::printf("scene,object,class,label,blockers\n");
+  std::vector<Scene> scenes;  // all read first: a bad scene leaves no partial output
   for (const auto& folder : *folders) {
     auto scene = LoadScene(folder);
     if (!scene.ok()) return Failure("blockers", scene.status());
@@ -60,8 +62,10 @@ int RunBlockers(const Args& args) {
       return Failure("blockers", Status(ErrorCode::kInvalidValue,
                                         folder.string() + ": no labelled objects in scene.json"));
     }
-    PrintSceneBlockers(*scene);
+    scenes.push_back(std::move(*scene));
   }
+  std::printf("scene,object,class,label,blockers\n");
+  for (const Scene& scene : scenes) PrintSceneBlockers(scene);
   return 0;
 }
 

@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include "synth/generator.h"
 #include "test_scenes.h"
 
 namespace affmap::synth {
@@ -169,10 +170,11 @@ TEST(LabellingTest, StaticObjectsGetNoLabels) {
 }
 
 TEST(LabellingTest, PushBlockersNameEveryObjectInTheWayButTheLoadAndTheFloor) {
-  // A box with a box of its footprint on it, a wall 0.05 m ahead and a post 0.05 m to its left.
+  // A box with a box of its footprint on it (sunk 0.01 m into it, so that the two overlap unless
+  // one ignores the other), a wall 0.05 m ahead and a post 0.05 m to its left.
   Scene scene = SceneOf({Floor(), Object(2, "wall", {BoxOnZ(2.3, 0, 0, 0.1, 6, 2.5)}),
                          Object(3, "box", {BoxOnZ(2.0, 0, 0, 0.4, 0.4, 0.4)}),
-                         Object(4, "box", {BoxOnZ(2.0, 0, 0.4, 0.4, 0.4, 0.2)}),
+                         Object(4, "box", {BoxOnZ(2.0, 0, 0.39, 0.4, 0.4, 0.2)}),
                          Object(5, "box", {BoxOnZ(2.0, 0.30, 0, 0.1, 0.1, 0.3)})});
   const SupportGraph graph = ComputeSupportGraph(scene.objects, 0.02);
   const auto blockers_of = [&](int index, int label) {
@@ -185,7 +187,8 @@ TEST(LabellingTest, PushBlockersNameEveryObjectInTheWayButTheLoadAndTheFloor) {
   EXPECT_FALSE(blockers_of(2, kPushableRight).out_of_reach);
   EXPECT_EQ(blockers_of(3, kPushableForward).objects, (std::vector<int>{1}));
   EXPECT_TRUE(blockers_of(3, kPushableRight).objects.empty()) << "its supporter is ignored";
-  EXPECT_TRUE(blockers_of(1, kPushableBackward).objects.empty()) << "a wall is never pushed";
+  EXPECT_TRUE(blockers_of(1, kPushableBackward).not_movable) << "a wall is never pushed";
+  EXPECT_FALSE(blockers_of(2, kPushableForward).not_movable);
 
   Scene low = SceneOf({Floor(), Object(2, "box", {BoxOnZ(2, 0, 0, 0.3, 0.3, 0.05)})});
   const SupportGraph low_graph = ComputeSupportGraph(low.objects, 0.02);
@@ -193,6 +196,27 @@ TEST(LabellingTest, PushBlockersNameEveryObjectInTheWayButTheLoadAndTheFloor) {
       FindPushBlockers(low.objects, 1, low_graph, PushDirection(kPushableForward), low.profile);
   EXPECT_TRUE(flat.out_of_reach) << "0.05 m tall: below reach_min_z";
   EXPECT_TRUE(flat.objects.empty());
+}
+
+TEST(LabellingTest, APushIsFreeExactlyWhenNothingBlocksItOnGeneratedScenes) {
+  int blocked = 0, free = 0;
+  for (uint64_t seed : {3, 4}) {
+    auto scene = GenerateScene(seed, 1, RobotProfile{});
+    ASSERT_TRUE(scene.ok()) << scene.status().ToString();
+    const SupportGraph graph = ComputeSupportGraph(scene->objects, 0.02);
+    for (size_t i = 0; i < scene->objects.size(); ++i) {
+      for (int label = kPushableForward; label <= kPushableRight; ++label) {
+        const PushBlockers why = FindPushBlockers(scene->objects, static_cast<int>(i), graph,
+                                                  PushDirection(label), scene->profile);
+        const bool none = why.objects.empty() && !why.out_of_reach && !why.not_movable;
+        EXPECT_EQ(scene->objects[i].labels[label], none)
+            << "seed " << seed << " object " << scene->objects[i].id << " " << kLabelNames[label];
+        (none ? free : blocked)++;
+      }
+    }
+  }
+  EXPECT_GT(blocked, 0);
+  EXPECT_GT(free, 0);
 }
 
 TEST(LabellingTest, PushDirectionsFollowTheBaseFrame) {
