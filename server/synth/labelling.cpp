@@ -70,6 +70,21 @@ bool SweepMeets(const std::vector<SceneObject>& objects, int index,
   return false;
 }
 
+/// The objects not marked in ignored (nor object `index` itself) that object `index` meets moved
+/// along direction within clearance_m, ascending; only the first of them when first_only.
+std::vector<int> SweptInto(const std::vector<SceneObject>& objects, int index,
+                           const Eigen::Vector3d& direction, double clearance_m,
+                           const std::vector<bool>& ignored, bool first_only) {
+  std::vector<int> met;
+  for (size_t other = 0; other < objects.size(); ++other) {
+    if (static_cast<int>(other) == index || ignored[other]) continue;
+    if (!SweepMeets(objects, index, direction, clearance_m, other)) continue;
+    met.push_back(static_cast<int>(other));
+    if (first_only) break;
+  }
+  return met;
+}
+
 bool IsPushable(const std::vector<SceneObject>& objects, int index, const SupportGraph& graph,
                 const Eigen::Vector3d& direction, const RobotProfile& profile) {
   if (!ReachesIntoBand(ComputeObjectBox(objects[index]), profile)) return false;
@@ -127,11 +142,7 @@ std::vector<int> SupportersOf(const SupportGraph& graph, int index) {
 bool SweepIsFree(const std::vector<SceneObject>& objects, int index,
                  const Eigen::Vector3d& direction, double clearance_m,
                  const std::vector<bool>& ignored) {
-  for (size_t other = 0; other < objects.size(); ++other) {
-    if (static_cast<int>(other) == index || ignored[other]) continue;
-    if (SweepMeets(objects, index, direction, clearance_m, other)) return false;
-  }
-  return true;
+  return SweptInto(objects, index, direction, clearance_m, ignored, /*first_only=*/true).empty();
 }
 
 Eigen::Vector3d PushDirection(int push_label) {
@@ -158,13 +169,8 @@ PushBlockers FindPushBlockers(const std::vector<SceneObject>& objects, int index
     return blockers;
   }
   blockers.out_of_reach = !ReachesIntoBand(ComputeObjectBox(objects[index]), profile);
-  const std::vector<bool> ignored = IgnoredByPush(objects, index, graph);
-  for (size_t other = 0; other < objects.size(); ++other) {
-    if (static_cast<int>(other) == index || ignored[other]) continue;
-    if (SweepMeets(objects, index, direction, profile.block_clearance_m, other)) {
-      blockers.objects.push_back(static_cast<int>(other));
-    }
-  }
+  blockers.objects = SweptInto(objects, index, direction, profile.block_clearance_m,
+                               IgnoredByPush(objects, index, graph), /*first_only=*/false);
   return blockers;
 }
 

@@ -33,11 +33,11 @@ void PrintSceneBlockers(const Scene& scene) {
   const synth::SupportGraph graph =
       synth::ComputeSupportGraph(objects, scene.profile.support_tolerance_m);
   for (size_t i = 0; i < objects.size(); ++i) {
-    if (objects[i].is_static || objects[i].parts.empty()) continue;
     for (int label = kPushableForward; label <= kPushableRight; ++label) {
       if (objects[i].labels[label]) continue;
       const synth::PushBlockers blockers = synth::FindPushBlockers(
           objects, static_cast<int>(i), graph, synth::PushDirection(label), scene.profile);
+      if (blockers.not_movable) break;  // static: never pushable, nothing to explain
       std::printf("%s,%u,%s,%s,%s\n", scene.name.c_str(), objects[i].id,
                   objects[i].object_class.c_str(), std::string(kLabelNames[label]).c_str(),
                   DescribeBlockers(scene, blockers).c_str());
