@@ -36,7 +36,9 @@
   rows_csv.py blockers A.csv BLOCKERS.csv
       the (segment, direction) pairs the p_ columns allow and the labels block, by the class of
       the pushed object and the classes of what blocks it (BLOCKERS.csv: the output of `affmap
-      blockers --scenes` on the same scenes), and the ten (object, direction) pairs holding most.
+      blockers --scenes` on the same scenes), the ten (object, direction) pairs holding most, and
+      per 0.02 m band of contact_m (the travel at which the push first meets a blocker) how many
+      blocked pairs the p_ columns allow.
 
 Standard library only (csv, json, math, os).
 """
@@ -262,13 +264,21 @@ def blockers(path, blockers_path):
     with open(blockers_path, newline="") as f:
         why = {(row["scene"], row["object"], row["label"]): row for row in csv.DictReader(f)}
     by_classes, by_push = collections.Counter(), collections.Counter()
+    by_contact = collections.defaultdict(collections.Counter)  # bucket -> blocked, allowed
     wrong = unexplained = 0
     for row in read_rows(path):
         for label in PUSH_DIRECTIONS:
-            if row["truth_" + label] == "1" or float(row["p_" + label]) <= 0.5:
+            if row["truth_" + label] == "1":
+                continue
+            entry = why.get((row["scene"], row["object"], label))
+            allowed = float(row["p_" + label]) > 0.5
+            if entry is not None and entry.get("contact_m"):
+                bucket = contact_bucket(float(entry["contact_m"]))
+                by_contact[bucket]["blocked"] += 1
+                by_contact[bucket]["allowed"] += allowed
+            if not allowed:
                 continue
             wrong += 1
-            entry = why.get((row["scene"], row["object"], label))
             if entry is None:  # a static object, or one BLOCKERS.csv does not list
                 unexplained += 1
                 continue
@@ -284,6 +294,17 @@ def blockers(path, blockers_path):
     print("the ten (object, direction) pairs holding most:")
     for (scene, obj, object_class, label, who), count in by_push.most_common(10):
         print(f"{count:6d}  {scene} {object_class} {obj} {label}: {who}")
+    print("blocked pairs by the travel at which the push first meets a blocker (contact_m):")
+    for bucket in sorted(by_contact):
+        counts = by_contact[bucket]
+        print(f"  {bucket}: {counts['blocked']:6d} blocked, {counts['allowed']:6d} allowed "
+              f"({counts['allowed'] / counts['blocked']:.2f})")
+
+
+def contact_bucket(contact_m):
+    """The 0.02 m band of a contact travel: "0.01-0.02 m" to "0.09-0.10 m"."""
+    low = 0.01 + 0.02 * min(4, max(0, int(round(contact_m * 100) - 1) // 2))
+    return f"{low:.2f}-{low + 0.01:.2f} m"
 
 
 def pieces(path):

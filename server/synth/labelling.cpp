@@ -58,16 +58,23 @@ std::vector<bool> IgnoredByPush(const std::vector<SceneObject>& objects, int ind
   return ignored;
 }
 
+/// The first step k (travel k * kSweepStepM, in (0, clearance_m]) at which object `index`, moved
+/// along direction, overlaps object `other`; 0 when it never does.
+int FirstMeetingStep(const std::vector<SceneObject>& objects, int index,
+                     const Eigen::Vector3d& direction, double clearance_m, size_t other) {
+  const int steps = static_cast<int>(std::lround(clearance_m / kSweepStepM));
+  for (int step = 1; step <= steps; ++step) {
+    const Eigen::Vector3d offset_m = direction * (step * kSweepStepM);
+    if (ObjectsOverlap(objects[index], offset_m, objects[other])) return step;
+  }
+  return 0;
+}
+
 /// True when object `index`, moved by s * direction for some s in (0, clearance_m] sampled at
 /// kSweepStepM, overlaps object `other`.
 bool SweepMeets(const std::vector<SceneObject>& objects, int index,
                 const Eigen::Vector3d& direction, double clearance_m, size_t other) {
-  const int steps = static_cast<int>(std::lround(clearance_m / kSweepStepM));
-  for (int step = 1; step <= steps; ++step) {
-    const Eigen::Vector3d offset_m = direction * (step * kSweepStepM);
-    if (ObjectsOverlap(objects[index], offset_m, objects[other])) return true;
-  }
-  return false;
+  return FirstMeetingStep(objects, index, direction, clearance_m, other) > 0;
 }
 
 /// The objects not marked in ignored (nor object `index` itself) that object `index` meets moved
@@ -171,6 +178,11 @@ PushBlockers FindPushBlockers(const std::vector<SceneObject>& objects, int index
   blockers.out_of_reach = !ReachesIntoBand(ComputeObjectBox(objects[index]), profile);
   blockers.objects = SweptInto(objects, index, direction, profile.block_clearance_m,
                                IgnoredByPush(objects, index, graph), /*first_only=*/false);
+  for (int other : blockers.objects) {
+    const int step = FirstMeetingStep(objects, index, direction, profile.block_clearance_m,
+                                      static_cast<size_t>(other));
+    blockers.contact_m = std::min(blockers.contact_m, step * kSweepStepM);
+  }
   return blockers;
 }
 

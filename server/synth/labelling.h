@@ -3,6 +3,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <cmath>
 #include <vector>
 
 #include "core/labels.h"
@@ -44,6 +45,9 @@ struct PushBlockers {
   std::vector<int> objects;   ///< indices of the objects it meets, ascending
   bool out_of_reach = false;  ///< its top below reach_min_z_m or its bottom above reach_max_z_m
   bool not_movable = false;   ///< a static object or one without parts: never pushable
+  /// The least travel (metres, a multiple of the 0.01 m sweep step) at which it meets one of
+  /// objects; INFINITY when objects is empty.
+  double contact_m = INFINITY;
 };
 
 /// The push rule of object `index` along direction, explained: the objects other than the floor,

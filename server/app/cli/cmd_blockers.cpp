@@ -1,6 +1,8 @@
 // `affmap blockers --scenes DIR...`: why each push the labels block is blocked, by the rules of
 // ../shared/spec/affordance-labels.md applied to the scenes' parts. One CSV line per (movable
-// object, push direction) whose scene.json label is false.
+// object, push direction) whose scene.json label is false, with the travel at which the push
+// first meets a blocker.
+#include <cmath>
 #include <cstdio>
 #include <string>
 #include <utility>
@@ -28,6 +30,15 @@ std::string DescribeBlockers(const Scene& scene, const synth::PushBlockers& bloc
   return text.empty() ? "none" : text;
 }
 
+/// The travel (metres, two decimals) at which the push first meets a blocker; empty when no
+/// object blocks it.
+std::string DescribeContact(const synth::PushBlockers& blockers) {
+  if (!std::isfinite(blockers.contact_m)) return "";
+  char text[32];
+  std::snprintf(text, sizeof text, "%.2f", blockers.contact_m);
+  return text;
+}
+
 void PrintSceneBlockers(const Scene& scene) {
   const auto& objects = scene.objects;
   const synth::SupportGraph graph =
@@ -38,9 +49,9 @@ void PrintSceneBlockers(const Scene& scene) {
       const synth::PushBlockers blockers = synth::FindPushBlockers(
           objects, static_cast<int>(i), graph, synth::PushDirection(label), scene.profile);
       if (blockers.not_movable) break;  // static: never pushable, nothing to explain
-      std::printf("%s,%u,%s,%s,%s\n", scene.name.c_str(), objects[i].id,
+      std::printf("%s,%u,%s,%s,%s,%s\n", scene.name.c_str(), objects[i].id,
                   objects[i].object_class.c_str(), std::string(kLabelNames[label]).c_str(),
-                  DescribeBlockers(scene, blockers).c_str());
+                  DescribeBlockers(scene, blockers).c_str(), DescribeContact(blockers).c_str());
     }
   }
 }
@@ -64,7 +75,7 @@ int RunBlockers(const Args& args) {
     }
     scenes.push_back(std::move(*scene));
   }
-  std::printf("scene,object,class,label,blockers\n");
+  std::printf("scene,object,class,label,blockers,contact_m\n");
   for (const Scene& scene : scenes) PrintSceneBlockers(scene);
   return 0;
 }

@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "synth/generator.h"
 #include "test_scenes.h"
 
@@ -171,17 +173,21 @@ TEST(LabellingTest, StaticObjectsGetNoLabels) {
 
 TEST(LabellingTest, PushBlockersNameEveryObjectInTheWayButTheLoadAndTheFloor) {
   // A box with a box of its footprint on it (sunk 0.01 m into it, so that the two overlap unless
-  // one ignores the other), a wall 0.05 m ahead and a post 0.05 m to its left.
+  // one ignores the other), a wall 0.05 m ahead and a post 0.08 m to its left.
   Scene scene = SceneOf({Floor(), Object(2, "wall", {BoxOnZ(2.3, 0, 0, 0.1, 6, 2.5)}),
                          Object(3, "box", {BoxOnZ(2.0, 0, 0, 0.4, 0.4, 0.4)}),
                          Object(4, "box", {BoxOnZ(2.0, 0, 0.39, 0.4, 0.4, 0.2)}),
-                         Object(5, "box", {BoxOnZ(2.0, 0.30, 0, 0.1, 0.1, 0.3)})});
+                         Object(5, "box", {BoxOnZ(2.0, 0.33, 0, 0.1, 0.1, 0.3)})});
   const SupportGraph graph = ComputeSupportGraph(scene.objects, 0.02);
   const auto blockers_of = [&](int index, int label) {
     return FindPushBlockers(scene.objects, index, graph, PushDirection(label), scene.profile);
   };
   EXPECT_EQ(blockers_of(2, kPushableForward).objects, (std::vector<int>{1}));
   EXPECT_EQ(blockers_of(2, kPushableLeft).objects, (std::vector<int>{4}));
+  // Touching faces are no overlap: the first sampled travel that meets is the gap plus 0.01 m.
+  EXPECT_NEAR(blockers_of(2, kPushableForward).contact_m, 0.06, 1e-9);
+  EXPECT_NEAR(blockers_of(2, kPushableLeft).contact_m, 0.09, 1e-9);
+  EXPECT_TRUE(std::isinf(blockers_of(2, kPushableRight).contact_m)) << "nothing met";
   EXPECT_TRUE(blockers_of(2, kPushableBackward).objects.empty()) << "its load moves with it";
   EXPECT_TRUE(blockers_of(2, kPushableRight).objects.empty());
   EXPECT_FALSE(blockers_of(2, kPushableRight).out_of_reach);
@@ -209,6 +215,12 @@ TEST(LabellingTest, APushIsFreeExactlyWhenNothingBlocksItOnGeneratedScenes) {
         const PushBlockers why = FindPushBlockers(scene->objects, static_cast<int>(i), graph,
                                                   PushDirection(label), scene->profile);
         const bool none = why.objects.empty() && !why.out_of_reach && !why.not_movable;
+        if (why.objects.empty()) {
+          EXPECT_TRUE(std::isinf(why.contact_m));
+        } else {
+          EXPECT_GT(why.contact_m, 0.0);
+          EXPECT_LE(why.contact_m, scene->profile.block_clearance_m + 1e-9);
+        }
         EXPECT_EQ(scene->objects[i].labels[label], none)
             << "seed " << seed << " object " << scene->objects[i].id << " " << kLabelNames[label];
         (none ? free : blocked)++;
