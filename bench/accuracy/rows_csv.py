@@ -294,6 +294,9 @@ def blockers(path, blockers_path):
     print("the ten (object, direction) pairs holding most:")
     for (scene, obj, object_class, label, who), count in by_push.most_common(10):
         print(f"{count:6d}  {scene} {object_class} {obj} {label}: {who}")
+    if not any("contact_m" in entry for entry in why.values()):
+        print(f"{os.path.basename(blockers_path)} has no contact_m column (an older affmap)")
+        return
     print("blocked pairs by the travel at which the push first meets a blocker (contact_m):")
     for bucket in sorted(by_contact):
         counts = by_contact[bucket]
@@ -302,8 +305,8 @@ def blockers(path, blockers_path):
 
 
 def contact_bucket(contact_m):
-    """The 0.02 m band of a contact travel: "0.01-0.02 m" to "0.09-0.10 m"."""
-    low = 0.01 + 0.02 * min(4, max(0, int(round(contact_m * 100) - 1) // 2))
+    """The 0.02 m band of a contact travel (a multiple of 0.01 m): "0.01-0.02 m", "0.03-0.04 m"..."""
+    low = 0.01 + 0.02 * (max(0, round(contact_m * 100) - 1) // 2)
     return f"{low:.2f}-{low + 0.01:.2f} m"
 
 

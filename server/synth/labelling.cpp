@@ -70,23 +70,23 @@ int FirstMeetingStep(const std::vector<SceneObject>& objects, int index,
   return 0;
 }
 
-/// True when object `index`, moved by s * direction for some s in (0, clearance_m] sampled at
-/// kSweepStepM, overlaps object `other`.
-bool SweepMeets(const std::vector<SceneObject>& objects, int index,
-                const Eigen::Vector3d& direction, double clearance_m, size_t other) {
-  return FirstMeetingStep(objects, index, direction, clearance_m, other) > 0;
-}
+/// An object a sweep meets and the step of the first travel at which it does.
+struct Met {
+  int index = 0;
+  int step = 0;  ///< travel step * kSweepStepM
+};
 
 /// The objects not marked in ignored (nor object `index` itself) that object `index` meets moved
 /// along direction within clearance_m, ascending; only the first of them when first_only.
-std::vector<int> SweptInto(const std::vector<SceneObject>& objects, int index,
+std::vector<Met> SweptInto(const std::vector<SceneObject>& objects, int index,
                            const Eigen::Vector3d& direction, double clearance_m,
                            const std::vector<bool>& ignored, bool first_only) {
-  std::vector<int> met;
+  std::vector<Met> met;
   for (size_t other = 0; other < objects.size(); ++other) {
     if (static_cast<int>(other) == index || ignored[other]) continue;
-    if (!SweepMeets(objects, index, direction, clearance_m, other)) continue;
-    met.push_back(static_cast<int>(other));
+    const int step = FirstMeetingStep(objects, index, direction, clearance_m, other);
+    if (step == 0) continue;
+    met.push_back({static_cast<int>(other), step});
     if (first_only) break;
   }
   return met;
@@ -176,12 +176,10 @@ PushBlockers FindPushBlockers(const std::vector<SceneObject>& objects, int index
     return blockers;
   }
   blockers.out_of_reach = !ReachesIntoBand(ComputeObjectBox(objects[index]), profile);
-  blockers.objects = SweptInto(objects, index, direction, profile.block_clearance_m,
-                               IgnoredByPush(objects, index, graph), /*first_only=*/false);
-  for (int other : blockers.objects) {
-    const int step = FirstMeetingStep(objects, index, direction, profile.block_clearance_m,
-                                      static_cast<size_t>(other));
-    blockers.contact_m = std::min(blockers.contact_m, step * kSweepStepM);
+  for (const Met& met : SweptInto(objects, index, direction, profile.block_clearance_m,
+                                  IgnoredByPush(objects, index, graph), /*first_only=*/false)) {
+    blockers.objects.push_back(met.index);
+    blockers.contact_m = std::min(blockers.contact_m, met.step * kSweepStepM);
   }
   return blockers;
 }

@@ -3,7 +3,7 @@
 #pragma once
 
 #include <Eigen/Core>
-#include <cmath>
+#include <limits>
 #include <vector>
 
 #include "core/labels.h"
@@ -38,21 +38,22 @@ bool SweepIsFree(const std::vector<SceneObject>& objects, int index,
 /// std::invalid_argument for any other label.
 Eigen::Vector3d PushDirection(int push_label);
 
-/// Why a push of an object is blocked: each object in its way, whether it lies outside the band
-/// of heights the arms reach, and whether it is movable at all. The push is free when objects is
-/// empty and both flags are false.
+/// Why a push of an object is blocked: each object in its way and how far the push travels
+/// before it meets the nearest, whether it lies outside the band of heights the arms reach, and
+/// whether it is movable at all. The push is free when objects is empty and both flags are false.
 struct PushBlockers {
   std::vector<int> objects;   ///< indices of the objects it meets, ascending
   bool out_of_reach = false;  ///< its top below reach_min_z_m or its bottom above reach_max_z_m
   bool not_movable = false;   ///< a static object or one without parts: never pushable
   /// The least travel (metres, a multiple of the 0.01 m sweep step) at which it meets one of
-  /// objects; INFINITY when objects is empty.
-  double contact_m = INFINITY;
+  /// objects: 0.01 for a blocker it touches, the first step past the gap for one a gap away;
+  /// infinity when objects is empty.
+  double contact_m = std::numeric_limits<double>::infinity();
 };
 
 /// The push rule of object `index` along direction, explained: the objects other than the floor,
-/// its supporters and its load that it meets within block_clearance_m, and the reach band. Only
-/// not_movable for static objects and objects without parts.
+/// its supporters and its load that it meets within block_clearance_m, the travel to the first
+/// of them, and the reach band. Only not_movable for static objects and objects without parts.
 PushBlockers FindPushBlockers(const std::vector<SceneObject>& objects, int index,
                               const SupportGraph& graph, const Eigen::Vector3d& direction,
                               const RobotProfile& profile);

@@ -52,6 +52,7 @@ synth gen 911
 "$affmap" blockers --scenes "$work/gen" >"$work/gen.csv"
 [ "$(wc -l <"$work/gen.csv")" -gt 1 ] || fail "generated scene: no blocked push listed"
 grep -q ',none,$' "$work/gen.csv" && fail "a generated label the rules call free: $(grep ',none,$' "$work/gen.csv")"
+# 0.10: the default profile's block_clearance, the furthest a push sweeps.
 bad_contact=$(awk -F, 'NR > 1 && (($5 ~ /:/) != ($6 >= 0.01 && $6 <= 0.10))' "$work/gen.csv")
 [ -z "$bad_contact" ] || fail "generated scene: a first contact disagrees with the blockers: $bad_contact"
 

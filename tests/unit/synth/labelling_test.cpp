@@ -204,6 +204,19 @@ TEST(LabellingTest, PushBlockersNameEveryObjectInTheWayButTheLoadAndTheFloor) {
   EXPECT_TRUE(flat.objects.empty());
 }
 
+TEST(LabellingTest, TheContactIsTheTravelToTheNearestOfSeveralBlockers) {
+  // Three posts ahead of a box (x up to 2.2 m): 0.05, 0.03 and 0.08 m away, in that order.
+  Scene scene = SceneOf({Floor(), Object(2, "box", {BoxOnZ(2.0, 0, 0, 0.4, 0.4, 0.4)}),
+                         Object(3, "post", {BoxOnZ(2.30, 0.15, 0, 0.1, 0.1, 0.3)}),
+                         Object(4, "post", {BoxOnZ(2.28, 0, 0, 0.1, 0.1, 0.3)}),
+                         Object(5, "post", {BoxOnZ(2.33, -0.15, 0, 0.1, 0.1, 0.3)})});
+  const PushBlockers why =
+      FindPushBlockers(scene.objects, 1, ComputeSupportGraph(scene.objects, 0.02),
+                       PushDirection(kPushableForward), scene.profile);
+  EXPECT_EQ(why.objects, (std::vector<int>{2, 3, 4}));
+  EXPECT_NEAR(why.contact_m, 0.04, 1e-9) << "the nearest post, neither the first nor the last";
+}
+
 TEST(LabellingTest, APushIsFreeExactlyWhenNothingBlocksItOnGeneratedScenes) {
   int blocked = 0, free = 0;
   for (uint64_t seed : {3, 4}) {
