@@ -262,7 +262,9 @@ def unseen(path):
 
 def blockers(path, blockers_path):
     with open(blockers_path, newline="") as f:
-        why = {(row["scene"], row["object"], row["label"]): row for row in csv.DictReader(f)}
+        reader = csv.DictReader(f)
+        why = {(row["scene"], row["object"], row["label"]): row for row in reader}
+        has_contact = "contact_m" in (reader.fieldnames or [])
     by_classes, by_push = collections.Counter(), collections.Counter()
     by_contact = collections.defaultdict(collections.Counter)  # bucket -> blocked, allowed
     wrong = unexplained = 0
@@ -272,7 +274,7 @@ def blockers(path, blockers_path):
                 continue
             entry = why.get((row["scene"], row["object"], label))
             allowed = float(row["p_" + label]) > 0.5
-            if entry is not None and entry.get("contact_m"):
+            if has_contact and entry is not None and entry["contact_m"]:
                 bucket = contact_bucket(float(entry["contact_m"]))
                 by_contact[bucket]["blocked"] += 1
                 by_contact[bucket]["allowed"] += allowed
@@ -294,7 +296,7 @@ def blockers(path, blockers_path):
     print("the ten (object, direction) pairs holding most:")
     for (scene, obj, object_class, label, who), count in by_push.most_common(10):
         print(f"{count:6d}  {scene} {object_class} {obj} {label}: {who}")
-    if not any("contact_m" in entry for entry in why.values()):
+    if not has_contact:
         print(f"{os.path.basename(blockers_path)} has no contact_m column (an older affmap)")
         return
     print("blocked pairs by the travel at which the push first meets a blocker (contact_m):")
