@@ -22,6 +22,7 @@ constexpr SegmentationKey kSegmentationKeys[] = {
     {"neighbour_distance_per_depth2", nullptr, &SegmentationConfig::neighbour_distance_per_depth2},
     {"min_segment_points", &SegmentationConfig::min_segment_points},
     {"min_residual_points", &SegmentationConfig::min_residual_points},
+    {"max_residual_radius_m", nullptr, &SegmentationConfig::max_residual_radius_m},
     {"unorganised_neighbours", &SegmentationConfig::unorganised_neighbours},
 };
 

@@ -70,6 +70,11 @@ std::vector<std::string> PipelineDifferences(const ModelFile& model,
   json record = running_record;
   // Records written before the key came in were trained with each view alone.
   if (!trained.contains("context_across_views")) trained["context_across_views"] = false;
+  // ... and with regrouped components unbounded.
+  if (trained.contains("segmentation") && trained["segmentation"].is_object() &&
+      !trained["segmentation"].contains("max_residual_radius_m")) {
+    trained["segmentation"]["max_residual_radius_m"] = 0.0;
+  }
   // Colour on one side only is reported once, as use_color_features.
   if (!trained.contains("features_color") || !record.contains("features_color")) {
     trained.erase("features_color");

@@ -284,8 +284,10 @@ int32_t DropSmallRegions(std::vector<int32_t>& region, int32_t num_regions, int 
 
 /// Groups valid unassigned cells by distance alone; groups of min_size or more become regions.
 int32_t RegroupResidual(const CellGrid& grid, std::vector<int32_t>& region, int32_t num_regions,
-                        int min_size) {
+                        int min_size, double max_radius_m) {
   if (min_size <= 0) return num_regions;
+  const float max_radius2 = max_radius_m > 0 ? static_cast<float>(max_radius_m * max_radius_m)
+                                             : std::numeric_limits<float>::infinity();
   std::vector<int> component;
   std::vector<int> queue;
   for (int seed = 0; seed < static_cast<int>(region.size()); ++seed) {
@@ -299,6 +301,7 @@ int32_t RegroupResidual(const CellGrid& grid, std::vector<int32_t>& region, int3
       queue.pop_back();
       ForEachNeighbour(grid, current, [&](int other) {
         if (region[other] != kNone || !grid.valid(other) || !Close(grid, current, other)) return;
+        if ((grid.xyz[other] - grid.xyz[seed]).squaredNorm() > max_radius2) return;
         region[other] = provisional;
         component.push_back(other);
         queue.push_back(other);
@@ -428,7 +431,8 @@ Result<Segmentation> SegmentOrganised(const Cloud& cloud, const SegmentationConf
   int32_t num_regions = 0;
   std::vector<int32_t> region = GrowRegions(grid, config, num_regions);
   num_regions = DropSmallRegions(region, num_regions, config.min_segment_points);
-  num_regions = RegroupResidual(grid, region, num_regions, config.min_residual_points);
+  num_regions = RegroupResidual(grid, region, num_regions, config.min_residual_points,
+                                config.max_residual_radius_m);
   Segmentation out;
   AssignPixels(cloud, grid, region, config.threads, out);
   CollectSegments(grid, region, num_regions, out);

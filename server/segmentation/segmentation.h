@@ -29,6 +29,10 @@ struct SegmentationConfig {
   /// Dissolved points are re-grouped by distance alone; groups at least this big become
   /// segments (small curved objects: cans, mugs, bottle necks). 0 disables it.
   int min_residual_points = 12;
+  /// Organised path: a regrouped component stops growing at this distance from its first cell,
+  /// so the touching legs and edges of two objects need not become one segment; the cells left
+  /// out seed components of their own. 0 leaves components unbounded.
+  double max_residual_radius_m = 0.0;
   /// Unorganised path: neighbours per point for normals and for growing.
   int unorganised_neighbours = 30;
   /// Organised path: threads for the per-cell normals and the pixel assignment (blocks of

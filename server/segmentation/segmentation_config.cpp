@@ -31,6 +31,9 @@ Status SegmentationConfig::Validate() const {
   if (min_segment_points < 1) return OutOfRange("min_segment_points", min_segment_points, ">= 1");
   if (min_residual_points < 0)
     return OutOfRange("min_residual_points", min_residual_points, ">= 0");
+  if (!(max_residual_radius_m >= 0 && max_residual_radius_m < 10)) {
+    return OutOfRange("max_residual_radius_m", max_residual_radius_m, "[0, 10)");
+  }
   if (unorganised_neighbours < 3 || unorganised_neighbours > 200) {
     return OutOfRange("unorganised_neighbours", unorganised_neighbours, "[3, 200]");
   }

@@ -81,5 +81,16 @@ TEST(PipelineRecordTest, ARecordWithoutTheViewsKeyWasTrainedWithEachViewAlone) {
   EXPECT_TRUE(PipelineDifferences(older, alone).empty());
 }
 
+TEST(PipelineRecordTest, ARecordWithoutTheResidualRadiusRegroupedUnbounded) {
+  ModelFile older = TrainedUnder(PipelineConfig{});
+  older.pipeline["segmentation"].erase("max_residual_radius_m");
+  EXPECT_TRUE(PipelineDifferences(older, PipelineConfig{}).empty());
+  PipelineConfig bounded;
+  bounded.segmentation.max_residual_radius_m = 0.6;
+  EXPECT_EQ(PipelineDifferences(older, bounded),
+            (std::vector<std::string>{
+                "segmentation.max_residual_radius_m: trained with 0.0, this run uses 0.6"}));
+}
+
 }  // namespace
 }  // namespace affmap
