@@ -282,12 +282,13 @@ int32_t DropSmallRegions(std::vector<int32_t>& region, int32_t num_regions, int 
   return kept;
 }
 
-/// Groups valid unassigned cells by distance alone; groups of min_size or more become regions.
+/// Groups valid unassigned cells by distance alone, each group within max_radius_m of its first
+/// cell (0: unbounded); groups of min_size or more become regions, smaller ones stay unassigned.
 int32_t RegroupResidual(const CellGrid& grid, std::vector<int32_t>& region, int32_t num_regions,
                         int min_size, double max_radius_m) {
   if (min_size <= 0) return num_regions;
-  const float max_radius2 = max_radius_m > 0 ? static_cast<float>(max_radius_m * max_radius_m)
-                                             : std::numeric_limits<float>::infinity();
+  const float max_radius_m2 = max_radius_m > 0 ? static_cast<float>(max_radius_m * max_radius_m)
+                                               : std::numeric_limits<float>::infinity();
   std::vector<int> component;
   std::vector<int> queue;
   for (int seed = 0; seed < static_cast<int>(region.size()); ++seed) {
@@ -301,7 +302,7 @@ int32_t RegroupResidual(const CellGrid& grid, std::vector<int32_t>& region, int3
       queue.pop_back();
       ForEachNeighbour(grid, current, [&](int other) {
         if (region[other] != kNone || !grid.valid(other) || !Close(grid, current, other)) return;
-        if ((grid.xyz[other] - grid.xyz[seed]).squaredNorm() > max_radius2) return;
+        if ((grid.xyz[other] - grid.xyz[seed]).squaredNorm() > max_radius_m2) return;
         region[other] = provisional;
         component.push_back(other);
         queue.push_back(other);

@@ -31,7 +31,8 @@ struct SegmentationConfig {
   int min_residual_points = 12;
   /// Organised path: a regrouped component stops growing at this distance from its first cell,
   /// so the touching legs and edges of two objects need not become one segment; the cells left
-  /// out seed components of their own. 0 leaves components unbounded.
+  /// out seed components of their own (dropped, like any, below min_residual_points). 0 leaves
+  /// components unbounded; without the regroup (min_residual_points 0) it has no effect.
   double max_residual_radius_m = 0.0;
   /// Unorganised path: neighbours per point for normals and for growing.
   int unorganised_neighbours = 30;

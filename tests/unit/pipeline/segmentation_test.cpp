@@ -86,8 +86,10 @@ float LargestSegmentDiameterM(const Cloud& cloud, const Segmentation& segmentati
 TEST(SegmentationTest, RegroupedComponentsStopAtTheirRadius) {
   const Cloud cloud = Wall();
   SegmentationConfig config;
-  // No cell may grow a region, so region growing leaves the wall to the regroup.
+  // No cell but a seed grows a region, so regions hold at most 9 cells and all dissolve: region
+  // growing leaves the whole wall to the regroup.
   config.curvature_threshold = 1e-9;
+  config.min_segment_points = 12;
   config.max_residual_radius_m = 0.0;
   auto unbounded = SegmentOrganised(cloud, config);
   ASSERT_TRUE(unbounded.ok()) << unbounded.status().ToString();
@@ -98,6 +100,15 @@ TEST(SegmentationTest, RegroupedComponentsStopAtTheirRadius) {
   // Every cell lies within 0.3 m of its component's first one.
   EXPECT_LE(LargestSegmentDiameterM(cloud, *bounded), 0.6f + 1e-4f);
   EXPECT_GT(bounded->num_segments(), unbounded->num_segments());
+  // With no component too small to keep, the bound loses no cell.
+  config.min_residual_points = 1;
+  auto every_cell = SegmentOrganised(cloud, config);
+  ASSERT_TRUE(every_cell.ok()) << every_cell.status().ToString();
+  size_t cells_bounded = 0;
+  for (const auto& samples : every_cell->segment_samples) cells_bounded += samples.size();
+  size_t cells_unbounded = 0;
+  for (const auto& samples : unbounded->segment_samples) cells_unbounded += samples.size();
+  EXPECT_EQ(cells_bounded, cells_unbounded);
 }
 
 TEST(SegmentationTest, PclPathSegmentsAnUnorganisedCloud) {
@@ -121,10 +132,13 @@ TEST(SegmentationTest, ConfigValidationNamesTheField) {
   Status status = config.Validate();
   EXPECT_EQ(status.code(), ErrorCode::kInvalidValue);
   EXPECT_NE(status.message().find("smoothness_angle_deg"), std::string::npos);
-  config = SegmentationConfig();
-  config.max_residual_radius_m = -0.1;
-  status = config.Validate();
-  EXPECT_NE(status.message().find("max_residual_radius_m"), std::string::npos);
+  for (double radius_m : {-0.1, 10.0, static_cast<double>(NAN)}) {
+    config = SegmentationConfig();
+    config.max_residual_radius_m = radius_m;
+    status = config.Validate();
+    EXPECT_EQ(status.code(), ErrorCode::kInvalidValue);
+    EXPECT_NE(status.message().find("max_residual_radius_m"), std::string::npos);
+  }
 }
 
 }  // namespace
