@@ -1,6 +1,7 @@
 #include "pipeline/pipeline_record.h"
 
 #include <set>
+#include <utility>
 
 namespace affmap {
 namespace {
@@ -68,12 +69,16 @@ std::vector<std::string> PipelineDifferences(const ModelFile& model,
   if (!model.pipeline.is_object() || model.pipeline.empty()) return differences;
   json trained = model.pipeline;
   json record = running_record;
-  // Records written before the key came in were trained with each view alone.
-  if (!trained.contains("context_across_views")) trained["context_across_views"] = false;
-  // ... and with regrouped components unbounded.
-  if (trained.contains("segmentation") && trained["segmentation"].is_object() &&
-      !trained["segmentation"].contains("max_residual_radius_m")) {
-    trained["segmentation"]["max_residual_radius_m"] = 0.0;
+  // Records written before a setting came in were trained with its value then: each view
+  // alone, regrouped components unbounded.
+  const std::pair<json::json_pointer, json> settings_added_later[] = {
+      {json::json_pointer("/context_across_views"), false},
+      {json::json_pointer("/segmentation/max_residual_radius_m"), 0.0}};
+  for (const auto& [setting, value_before] : settings_added_later) {
+    const json::json_pointer parent = setting.parent_pointer();
+    if (trained.contains(parent) && trained[parent].is_object() && !trained.contains(setting)) {
+      trained[setting] = value_before;
+    }
   }
   // Colour on one side only is reported once, as use_color_features.
   if (!trained.contains("features_color") || !record.contains("features_color")) {

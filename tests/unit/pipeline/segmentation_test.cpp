@@ -83,6 +83,13 @@ float LargestSegmentDiameterM(const Cloud& cloud, const Segmentation& segmentati
   return largest_m;
 }
 
+/// The cells in any segment.
+size_t SegmentedCells(const Segmentation& segmentation) {
+  size_t cells = 0;
+  for (const auto& samples : segmentation.segment_samples) cells += samples.size();
+  return cells;
+}
+
 TEST(SegmentationTest, RegroupedComponentsStopAtTheirRadius) {
   const Cloud cloud = Wall();
   SegmentationConfig config;
@@ -104,11 +111,7 @@ TEST(SegmentationTest, RegroupedComponentsStopAtTheirRadius) {
   config.min_residual_points = 1;
   auto every_cell = SegmentOrganised(cloud, config);
   ASSERT_TRUE(every_cell.ok()) << every_cell.status().ToString();
-  size_t cells_bounded = 0;
-  for (const auto& samples : every_cell->segment_samples) cells_bounded += samples.size();
-  size_t cells_unbounded = 0;
-  for (const auto& samples : unbounded->segment_samples) cells_unbounded += samples.size();
-  EXPECT_EQ(cells_bounded, cells_unbounded);
+  EXPECT_EQ(SegmentedCells(*every_cell), SegmentedCells(*unbounded));
 }
 
 TEST(SegmentationTest, PclPathSegmentsAnUnorganisedCloud) {
